@@ -1,0 +1,32 @@
+"""Tait equation of state and sound speed (method.md 2.1-2.6)."""
+import numpy as np
+from numba import njit, prange
+
+
+@njit(cache=True, inline="always")
+def tait_pressure(rho, rho0, b, gamma):
+    """Tait equation of state, p = B ((rho/rho0)^gamma - 1)   (method.md 2.1)."""
+    return b * ((rho / rho0) ** gamma - 1.0)
+
+
+@njit(cache=True, inline="always")
+def tait_density(p, rho0, b, gamma):
+    """Inverse of the Tait equation, rho = rho0 (1 + p/B)^(1/gamma)   (method.md 2.5)."""
+    return rho0 * (1.0 + p / b) ** (1.0 / gamma)
+
+
+@njit(cache=True, parallel=True)
+def update_pressure(rho, rho0, b, gamma, c0, p, pr, cs):
+    """p (2.1), p/rho^2 for the momentum sum (3.2), local sound speed c0 (rho/rho0)^((gamma-1)/2) (2.4)."""
+    e = 0.5 * (gamma - 1.0)
+    for i in prange(rho.shape[0]):
+        r = rho[i]
+        s = r / rho0
+        p[i] = b * (s**gamma - 1.0)
+        pr[i] = p[i] / (r * r)
+        cs[i] = c0 * s**e
+
+
+def hydrostatic_density(depth_below_surface, rho0, b, gamma, g):
+    """Hydrostatic initial density rho = rho0 (1 + rho0 g (d - y) / B)^(1/gamma)   (method.md 2.6)."""
+    return rho0 * (1.0 + rho0 * g * np.asarray(depth_below_surface) / b) ** (1.0 / gamma)

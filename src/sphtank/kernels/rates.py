@@ -1,0 +1,209 @@
+"""The pair loop: continuity, momentum with Monaghan viscosity, XSPH, and the
+fluid sums that the boundary density correction needs (method.md 3.1-3.6, 5).
+
+Gather form: particle i sums over its neighbours j and writes only its own rates,
+so every sum runs in the same (cell-sorted) order whatever the thread count and
+the results are bitwise identical on 1 and 2 threads.
+"""
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit, prange
+
+# particle kinds (sphtank.particles repeats these as names)
+FLUID = 0
+WALL = 1
+PADDLE = 2
+BODY = 3  # body k has kind BODY + k
+
+# rows of the boundary-sum array bsum (fluid neighbours of a boundary particle)
+B_COUNT, B_RHO, B_Y, B_VW, B_MW, B_PW = range(6)
+N_BSUM = 6
+
+
+class Constants(NamedTuple):
+    """Everything a kernel needs that is not an array.  SI units."""
+
+    h: float  # smoothing length, m
+    inv_h: float
+    four_h2: float  # (2h)^2, m^2
+    ad: float  # alpha_D = 7/(4 pi h^2), 1/m^2
+    fc: float  # -5 alpha_D / h^2, gradient factor (1.4)
+    eta2: float  # 0.01 h^2, m^2 (3.4)
+    alpha: float  # artificial viscosity
+    rho0: float  # kg/m3
+    c0: float  # m/s
+    b: float  # Tait B, Pa
+    gamma: float
+    gx: float  # gravity vector, m/s2
+    gy: float
+    xsph: float  # XSPH epsilon (0 = off)
+    x0: float  # cell grid origin, m
+    y0: float
+    inv_s: float  # 1 / cell size, 1/m
+    ncx: int  # cells along x
+    ncy: int  # cells along y
+    span: int  # cells scanned either side (1: cells >= 2h, 2: cells >= h)
+
+
+@njit(cache=True, parallel=True)
+def pair_rates(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_start, cell_fluid, k,
+               ax, ay, drho, xsx, xsy, mu_max, bsum):
+    """Rates of every particle at the current state.
+
+    Fluid and body particles i:  d rho_i/dt = sum_j m_j v_ij . grad W_ij          (3.1)
+        d v_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad W_ij       (3.2-3.5)
+        (gravity is added by the caller; for body particles this is the force (6.1) / m_i)
+        XSPH drift  eps sum_j (m_j / rhobar_ij) (v_j - v_i) W_ij over fluid j     (3.6)
+    Boundary particles i: continuity from fluid and body neighbours only, plus the sums
+        over fluid neighbours used by the density correction (5.2-5.7) in bsum.
+    A boundary particle whose 2h block holds no fluid is skipped (all rates zero).
+    mu_max[i] = max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| for the time step (7.10).
+    """
+    n = x.shape[0]
+    ncx = k.ncx
+    span = k.span
+    for i in prange(n):
+        ki = kind[i]
+        c = cell_of[i]
+        ciy = c // ncx
+        cix = c - ciy * ncx
+        ylo = max(ciy - span, 0)
+        yhi = min(ciy + span, k.ncy - 1)
+        xlo = max(cix - span, 0)
+        xhi = min(cix + span, ncx - 1)
+        moving = ki == FLUID or ki >= BODY
+        if ki != FLUID:
+            nfl = 0
+            for iy in range(ylo, yhi + 1):
+                for ix in range(xlo, xhi + 1):
+                    nfl += cell_fluid[iy * ncx + ix]
+            if nfl == 0 and ki < BODY:
+                ax[i] = 0.0
+                ay[i] = 0.0
+                drho[i] = 0.0
+                mu_max[i] = 0.0
+                for r in range(N_BSUM):
+                    bsum[r, i] = 0.0
+                continue
+        xi = x[i]
+        yi = y[i]
+        vxi = vx[i]
+        vyi = vy[i]
+        rhoi = rho[i]
+        pri = pr[i]
+        csi = cs[i]
+        a_x = 0.0
+        a_y = 0.0
+        d_rho = 0.0
+        s_x = 0.0
+        s_y = 0.0
+        mum = 0.0
+        b_n = 0.0
+        b_rho = 0.0
+        b_y = 0.0
+        b_vw = 0.0
+        b_mw = 0.0
+        b_pw = 0.0
+        for iy in range(ylo, yhi + 1):
+            row = iy * ncx
+            for j in range(cell_start[row + xlo], cell_start[row + xhi + 1]):
+                dx = xi - x[j]
+                dy = yi - y[j]
+                r2 = dx * dx + dy * dy
+                if r2 >= k.four_h2 or j == i:
+                    continue
+                kj = kind[j]
+                q = np.sqrt(r2) * k.inv_h
+                t = 1.0 - 0.5 * q
+                fw = k.fc * t * t * t  # (1/r) dW/dr  (1.4)
+                dvx = vxi - vx[j]
+                dvy = vyi - vy[j]
+                vdotr = dvx * dx + dvy * dy
+                mj = mass[j]
+                if moving:
+                    d_rho += mj * fw * vdotr
+                    pij = pri + pr[j]
+                    mu = k.h * vdotr / (r2 + k.eta2)
+                    if vdotr < 0.0:
+                        pij -= k.alpha * (csi + cs[j]) * mu / (rhoi + rho[j])  # (3.3), means (3.5)
+                    if abs(mu) > mum:
+                        mum = abs(mu)
+                    coef = mj * pij * fw
+                    a_x -= coef * dx
+                    a_y -= coef * dy
+                    if k.xsph > 0.0 and kj == FLUID:
+                        wv = k.ad * t * t * t * t * (2.0 * q + 1.0) * 2.0 * mj / (rhoi + rho[j])
+                        s_x -= wv * dvx
+                        s_y -= wv * dvy
+                elif kj == FLUID or kj >= BODY:
+                    d_rho += mj * fw * vdotr
+                    if kj == FLUID:
+                        rhoj = rho[j]
+                        wij = k.ad * t * t * t * t * (2.0 * q + 1.0)
+                        vw = wij * mj / rhoj
+                        b_n += 1.0
+                        b_rho += rhoj
+                        b_y += y[j]
+                        b_vw += vw
+                        b_mw += wij * mj
+                        b_pw += (pr[j] * rhoj * rhoj + rhoj * (k.gx * dx + k.gy * dy)) * vw
+        ax[i] = a_x
+        ay[i] = a_y
+        drho[i] = d_rho
+        xsx[i] = k.xsph * s_x
+        xsy[i] = k.xsph * s_y
+        mu_max[i] = mum
+        bsum[B_COUNT, i] = b_n
+        bsum[B_RHO, i] = b_rho
+        bsum[B_Y, i] = b_y
+        bsum[B_VW, i] = b_vw
+        bsum[B_MW, i] = b_mw
+        bsum[B_PW, i] = b_pw
+
+
+@njit(cache=True, parallel=True)
+def count_pairs(x, y, cell_of, cell_start, k, out):
+    """Directed neighbour pairs within 2h per particle (for benchmarks)."""
+    n = x.shape[0]
+    ncx = k.ncx
+    span = k.span
+    for i in prange(n):
+        c = cell_of[i]
+        ciy = c // ncx
+        cix = c - ciy * ncx
+        cnt = 0
+        for iy in range(max(ciy - span, 0), min(ciy + span, k.ncy - 1) + 1):
+            row = iy * ncx
+            for j in range(cell_start[row + max(cix - span, 0)],
+                           cell_start[row + min(cix + span, ncx - 1) + 1]):
+                dx = x[i] - x[j]
+                dy = y[i] - y[j]
+                if dx * dx + dy * dy < k.four_h2 and j != i:
+                    cnt += 1
+        out[i] = cnt
+
+
+@njit(cache=True)
+def step_limits(ax, ay, vx, vy, cs, mu_max, kind, gx, gy):
+    """Largest |f| over fluid (force per unit mass incl. gravity, 7.9), largest sound
+    speed, largest |mu| (7.10) and largest speed; adds gravity to the fluid in place."""
+    fmax = 0.0
+    cmax = 0.0
+    mmax = 0.0
+    vmax = 0.0
+    for i in range(ax.shape[0]):
+        if kind[i] == FLUID:
+            ax[i] += gx
+            ay[i] += gy
+            f2 = ax[i] * ax[i] + ay[i] * ay[i]
+            if f2 > fmax:
+                fmax = f2
+        if cs[i] > cmax:
+            cmax = cs[i]
+        if mu_max[i] > mmax:
+            mmax = mu_max[i]
+        v2 = vx[i] * vx[i] + vy[i] * vy[i]
+        if v2 > vmax:
+            vmax = v2
+    return np.sqrt(fmax), cmax, mmax, np.sqrt(vmax)

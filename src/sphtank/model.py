@@ -1,0 +1,143 @@
+"""The SPH model: particles, constants, cell list and one step of the chosen scheme.
+
+A step is ``dt_max = model.prepare()`` (sort if needed, rates at the current
+state, the stable time step) then ``model.advance(dt)`` with dt <= dt_max (the
+Simulation shortens it to land on output times).  Python only calls kernels here.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import integrator, scene as scene_fill
+from .config import Scene
+from .kernels import wendland
+from .kernels.boundary import FORMS, correct_boundary_density
+from .kernels.cells import permute_rows, sort_by_cell
+from .kernels.eos import update_pressure
+from .kernels.rates import N_BSUM, Constants, pair_rates, step_limits
+from .particles import Particles
+
+SKIN = 0.1  # cell list skin in units of h: re-sort when particles may have moved skin/2
+
+
+class Model:
+    def __init__(self, scene: Scene, particles: Particles | None = None):
+        self.scene = scene
+        num, fl = scene.numerics, scene.fluid
+        self.p = p = particles if particles is not None else scene_fill.build(scene)
+        n = p.n
+        h = num.h
+        self.h = h
+        self.skin = SKIN * h
+        ad, fc = wendland.constants(h)
+        # cell grid over the tank and its walls; cps cells per support 2h + skin
+        cps = num.cells_per_support
+        s = (2.0 * h + self.skin) / cps
+        margin = (scene_fill.WALL_LAYERS + 1) * num.dx
+        x0, y0 = -margin, -margin
+        x1 = scene.tank.length + margin
+        y1 = max(scene.tank.height, scene.water.depth) + 2.0 * h
+        ncx = int(math.ceil((x1 - x0) / s))
+        ncy = int(math.ceil((y1 - y0) / s))
+        self.k = Constants(h=h, inv_h=1.0 / h, four_h2=4.0 * h * h, ad=ad, fc=fc, eta2=0.01 * h * h,
+                           alpha=num.alpha, rho0=fl.reference_density, c0=scene.c0, b=scene.eos_b,
+                           gamma=fl.gamma, gx=0.0, gy=-fl.gravity, xsph=num.xsph_epsilon,
+                           x0=x0, y0=y0, inv_s=1.0 / s, ncx=ncx, ncy=ncy, span=cps)
+        self.bounds = (x0, x1, y0, y1)
+        # buffers, allocated once
+        self.cell_of = np.zeros(n, dtype=np.int64)
+        self.cell_start = np.zeros(ncx * ncy + 1, dtype=np.int64)
+        self.cell_fluid = np.zeros(ncx * ncy, dtype=np.int64)
+        self._order = np.zeros(n, dtype=np.int64)
+        self._counts = np.zeros(ncx * ncy, dtype=np.int64)
+        self._fscratch = np.zeros_like(p.f)
+        self._iscratch = np.zeros_like(p.i)
+        self.pressure = np.zeros(n)
+        self.pr = np.zeros(n)  # p / rho^2
+        self.cs = np.zeros(n)  # local sound speed
+        self.ax, self.ay, self.drho = np.zeros(n), np.zeros(n), np.zeros(n)
+        self.xsx, self.xsy = np.zeros(n), np.zeros(n)
+        self.rates = (self.ax, self.ay, self.drho, self.xsx, self.xsy)
+        self.mu_max = np.zeros(n)
+        self.bsum = np.zeros((N_BSUM, n))
+        self.form = FORMS[num.boundary_correction.form]
+        self.scheme = integrator.make(num)
+        self.time = 0.0
+        self.steps = 0
+        self.sorts = 0
+        self.evaluations = 0
+        self._moved = math.inf  # bound on displacement since the last sort, m
+        self._last_step_move = 0.0
+        self.last_dt = 0.0
+        self.limits = (0.0, 0.0, 0.0, 0.0)
+        self.eos()
+
+    # ------------------------------------------------------------------ pieces
+    def eos(self):
+        update_pressure(self.p.rho, self.k.rho0, self.k.b, self.k.gamma, self.k.c0,
+                        self.pressure, self.pr, self.cs)
+
+    def sort(self):
+        """Sort particles by cell and rebuild the cell list."""
+        p, k = self.p, self.k
+        sort_by_cell(p.x, p.y, p.kind, k.x0, k.y0, k.inv_s, k.ncx, k.ncy, self.cell_of,
+                     self.cell_start, self.cell_fluid, self._order, self._counts)
+        permute_rows(p.f, self._order, self._fscratch)
+        permute_rows(p.i, self._order, self._iscratch)
+        # per-particle derived arrays follow the particles
+        self.eos()
+        self.sorts += 1
+        self._moved = 0.0
+
+    def evaluate(self):
+        """Rates at the current state (one pair loop)."""
+        p = self.p
+        pair_rates(p.x, p.y, p.vx, p.vy, p.rho, p.mass, self.pr, self.cs, p.kind, self.cell_of,
+                   self.cell_start, self.cell_fluid, self.k, self.ax, self.ay, self.drho,
+                   self.xsx, self.xsy, self.mu_max, self.bsum)
+        self.evaluations += 1
+
+    def add_gravity(self):
+        """Gravity on the fluid, and the limits of the time step (7.9-7.10)."""
+        p, k = self.p, self.k
+        self.limits = step_limits(self.ax, self.ay, p.vx, p.vy, self.cs, self.mu_max, p.kind,
+                                  k.gx, k.gy)
+        return self.limits
+
+    def close_density(self):
+        """Boundary density correction and floor (method.md 5), then the EOS."""
+        p, k = self.p, self.k
+        bc = self.scene.numerics.boundary_correction
+        correct_boundary_density(p.rho, p.y, p.kind, self.bsum, self.form, bc.beta, k.rho0, k.c0,
+                                 k.b, k.gamma, -k.gy)
+        self.eos()
+
+    def move_boundaries(self, t):
+        """Prescribed boundary kinematics at time t (fixed walls only: nothing to do)."""
+
+    # ------------------------------------------------------------------ a step
+    def prepare(self) -> float:
+        """Sort if the cell list may be stale, evaluate rates; return the stable dt (s)."""
+        if self._moved + 2.0 * self._last_step_move > 0.5 * self.skin:
+            self.sort()
+        self.evaluate()
+        fmax, cmax, mumax, _ = self.add_gravity()
+        return integrator.stable_dt(self.scene.numerics.cfl, self.h, fmax, cmax, mumax)
+
+    def advance(self, dt: float):
+        """Advance by dt using the rates of prepare()."""
+        fmax, _, _, vmax = self.limits
+        self.scheme.step(self, dt)
+        move = dt * (vmax + dt * fmax)
+        self._last_step_move = move
+        self._moved += move
+        self.time += dt
+        self.steps += 1
+        self.last_dt = dt
+
+    # ------------------------------------------------------------------ diagnostics
+    @property
+    def pair_evaluations_per_step(self) -> int:
+        return self.scheme.evaluations

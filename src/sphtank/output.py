@@ -1,0 +1,89 @@
+"""xarray datasets, atomic netCDF writes and provenance attributes."""
+from __future__ import annotations
+
+import datetime as _dt
+import os
+import platform
+import subprocess
+from pathlib import Path
+
+import numpy as np
+
+from . import __version__
+
+ENCODING_FLOAT32 = {"dtype": "float32", "zlib": True, "complevel": 4, "shuffle": True}
+
+
+def git_commit() -> tuple[str, bool]:
+    """(commit, dirty) of the sphtank source tree, or ('unknown', False) outside git."""
+    here = Path(__file__).resolve().parent
+    try:
+        commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True,
+                                text=True, timeout=5).stdout.strip()
+        status = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", "."],
+                                cwd=here.parent.parent, capture_output=True, text=True,
+                                timeout=5).stdout.strip()
+        return (commit or "unknown"), bool(status)
+    except (OSError, subprocess.SubprocessError):
+        return "unknown", False
+
+
+def cpu_name() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def provenance(scene=None) -> dict:
+    """Global attributes that say how a result was made."""
+    import numba
+    import xarray
+
+    commit, dirty = git_commit()
+    attrs = {
+        "sphtank_version": __version__,
+        "git_commit": commit,
+        "git_dirty": int(dirty),
+        "numpy_version": np.__version__,
+        "numba_version": numba.__version__,
+        "xarray_version": xarray.__version__,
+        "numba_threads": int(numba.get_num_threads()),
+        "cpu": cpu_name(),
+        "host_python": platform.python_version(),
+        "created": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+    }
+    if scene is not None:
+        attrs.update({"case": scene.name, "scene_hash": scene.hash(), "scene_yaml": scene.to_yaml(),
+                      "dx_m": scene.numerics.dx, "h_m": scene.numerics.h, "c0_m_s": scene.c0,
+                      "integrator": scene.numerics.integrator,
+                      "boundary_correction": scene.numerics.boundary_correction.form})
+    return attrs
+
+
+def write_netcdf(ds, path: str | Path, encoding: dict | None = None) -> Path:
+    """Write a dataset to a temporary name beside ``path`` and rename it when complete,
+    so that an interrupted write never leaves a file that looks finished."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        ds.to_netcdf(tmp, engine="netcdf4", encoding=encoding or {})
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+    return path
+
+
+def write_text(text: str, path: str | Path) -> Path:
+    """Atomic text write (tables, JSON)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+    return path

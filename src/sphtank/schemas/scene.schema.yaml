@@ -1,0 +1,111 @@
+# JSON Schema (written as YAML) of a sphtank scene: one case of the study.
+# Units are SI and stated once here, in each description.  Defaults are filled in
+# by sphtank.config when a key is absent.
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: sphtank scene
+type: object
+additionalProperties: false
+required: [name, tank, water, numerics, run]
+properties:
+  name:
+    type: string
+    pattern: "^[A-Za-z0-9_.-]+$"
+    description: case name, used in file names and provenance
+  description:
+    type: string
+    default: ""
+  tank:
+    type: object
+    additionalProperties: false
+    required: [length, height]
+    description: a 2D box, bed at y = 0, walls at x = 0 and x = length, open at the top
+    properties:
+      length: {type: number, exclusiveMinimum: 0, description: "inner length of the tank, m"}
+      height: {type: number, exclusiveMinimum: 0, description: "height of the side walls above the bed, m"}
+  water:
+    type: object
+    additionalProperties: false
+    required: [depth]
+    properties:
+      depth: {type: number, exclusiveMinimum: 0, description: "still water depth (height of the filled region above the bed), m"}
+      x_min: {type: number, minimum: 0, default: 0.0, description: "left end of the filled region, m"}
+      x_max: {type: number, exclusiveMinimum: 0, description: "right end of the filled region, m (default: tank length)"}
+  fluid:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      reference_density: {type: number, exclusiveMinimum: 0, default: 1000.0, description: "rho0, kg/m3"}
+      gravity: {type: number, minimum: 0, default: 9.81, description: "g, m/s2 (acts along -y)"}
+      gamma: {type: number, exclusiveMinimum: 1, default: 7.0, description: "Tait exponent (method.md 2.1)"}
+  numerics:
+    type: object
+    additionalProperties: false
+    required: [dx]
+    properties:
+      dx: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: "initial particle spacing, m"}
+      h_over_dx: {type: number, minimum: 1.0, maximum: 2.5, default: 1.5, description: "smoothing length over spacing (paper: 1.5)"}
+      sound_speed_coefficient: {type: number, minimum: 5, maximum: 100, default: 10.0,
+                                description: "c0 = coefficient * sqrt(g * depth) (method.md 2.3)"}
+      sound_speed_depth: {type: number, exclusiveMinimum: 0,
+                          description: "depth used in c0 and B, m (default: water.depth)"}
+      alpha: {type: number, minimum: 0, maximum: 1, default: 0.01, description: "Monaghan artificial viscosity alpha (method.md 3.3)"}
+      cfl: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.2, description: "Courant number C_CFL (method.md 7.8)"}
+      integrator: {enum: [predictor_corrector, symplectic, verlet], default: verlet,
+                   description: "time-stepping scheme (method.md 7.1-7.7)"}
+      verlet_reset_every: {type: integer, minimum: 2, default: 40, description: "Verlet: an Euler step every N steps (method.md 7.5)"}
+      xsph_epsilon: {type: number, minimum: 0, maximum: 1, default: 0.0, description: "XSPH velocity smoothing (method.md 3.6); 0 = off"}
+      boundary_correction:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: density correction of boundary particles (method.md 5, Decisions)
+        properties:
+          form: {enum: [mean_hydrostatic, shepard, complement, none], default: mean_hydrostatic,
+                 description: "mean_hydrostatic = reading (B) 5.7; shepard = 5.2-5.3; complement = reading (A) 5.6"}
+          beta: {type: number, minimum: 0, maximum: 1, default: 0.8, description: "weight of the fluid estimate (5.4)"}
+      cells_per_support: {type: integer, enum: [1, 2], default: 2,
+                          description: "neighbour cells per kernel support 2h (1: cells 2h, 3x3 scan; 2: cells h, 5x5 scan)"}
+      density_bound: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1,
+                      description: "guard: a fluid density deviation |rho/rho0 - 1| beyond this stops the run"}
+  run:
+    type: object
+    additionalProperties: false
+    required: [duration]
+    properties:
+      duration: {type: number, exclusiveMinimum: 0, description: "simulated time, s"}
+      max_steps: {type: integer, minimum: 1, description: "stop after this many steps (benchmarks)"}
+  output:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      every: {type: number, exclusiveMinimum: 0, default: 0.02, description: "interval of gauge, probe and diagnostic output, s"}
+      snapshot_times: {type: array, items: {type: number, minimum: 0}, default: [],
+                       description: "times of particle snapshots written to fields.nc, s"}
+      snapshot_every: {type: number, exclusiveMinimum: 0, description: "interval of particle snapshots, s (adds to snapshot_times)"}
+      progress_every: {type: number, exclusiveMinimum: 0, maximum: 50, default: 5,
+                       description: "log a progress line every this many percent"}
+  probes:
+    type: array
+    default: []
+    description: pressure probes (fluid-only Shepard interpolation at a point)
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, x, y]
+      properties:
+        name: {type: string}
+        x: {type: number, description: "m"}
+        y: {type: number, description: "m"}
+  gauges:
+    type: array
+    default: []
+    description: free-surface gauges (elevation above the still water level at x)
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, x]
+      properties:
+        name: {type: string}
+        x: {type: number, description: "m"}

@@ -1,0 +1,369 @@
+"""Simulation: a model, scheduled output writers and callbacks, and run().
+
+    simulation = Simulation(model, stop_time=20.0)
+    simulation.outputs["series"] = TimeSeriesWriter(model, "run.nc", every=Seconds(0.01))
+    simulation.outputs["fields"] = SnapshotWriter(model, "fields.nc", every=Times([0, 10, 20]))
+    simulation.run(progress=True)
+
+The time step is shortened so that outputs land exactly on their times.  After
+every step the guards check for non-finite values, particles through walls or
+out of the domain, and densities beyond numerics.density_bound; a tripped guard
+stops the run with an InstabilityError naming the time, step, particle and
+quantity, after every writer has written what it has (status attribute "failed").
+"""
+from __future__ import annotations
+
+import logging
+import math
+import sys
+import time as _time
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from . import output
+from .kernels import checks
+from .kernels.interpolate import probe_pressure, surface_elevation
+from .model import Model
+from .particles import KIND_NAMES
+from .scene import WALL_LAYERS
+
+log = logging.getLogger("sphtank")
+
+FIELD_NAMES = ("x", "y", "vx", "vy", "rho")
+
+
+class InstabilityError(RuntimeError):
+    """The run went unstable; the message says when, where and what."""
+
+    def __init__(self, message, time, step, particle, quantity):
+        super().__init__(message)
+        self.time, self.step, self.particle, self.quantity = time, step, particle, quantity
+
+
+# ----------------------------------------------------------------------------- schedules
+class Seconds:
+    """Every `interval` seconds of simulated time, starting at t = 0."""
+
+    def __init__(self, interval: float):
+        if not interval > 0:
+            raise ValueError(f"output interval {interval!r}: must be > 0 s")
+        self.interval = float(interval)
+
+    def next_after(self, t: float) -> float:
+        k = math.floor(t / self.interval + 1e-9) + 1
+        return k * self.interval
+
+    def due(self, t: float) -> bool:
+        k = round(t / self.interval)
+        return abs(t - k * self.interval) < 1e-9
+
+
+class Times:
+    """At the given times (s)."""
+
+    def __init__(self, times):
+        self.times = sorted(float(t) for t in times)
+
+    def next_after(self, t: float) -> float:
+        for s in self.times:
+            if s > t + 1e-9:
+                return s
+        return math.inf
+
+    def due(self, t: float) -> bool:
+        return any(abs(t - s) < 1e-9 for s in self.times)
+
+
+# ----------------------------------------------------------------------------- writers
+class TimeSeriesWriter:
+    """Gauges, pressure probes and global diagnostics at scheduled times -> run.nc."""
+
+    def __init__(self, model: Model, path, every, gauges=None, probes=None, attrs=None):
+        sc = model.scene
+        self.model = model
+        self.path = Path(path)
+        self.schedule = every
+        self.gauges = tuple(gauges if gauges is not None else sc.gauges)
+        self.probes = tuple(probes if probes is not None else sc.probes)
+        self.gx = np.array([g.x for g in self.gauges], dtype=float)
+        self.px = np.array([p.x for p in self.probes], dtype=float)
+        self.py = np.array([p.y for p in self.probes], dtype=float)
+        self._eta = np.zeros(len(self.gauges))
+        self._pp = np.zeros(len(self.probes))
+        self._pw = np.zeros(len(self.probes))
+        self.rows = {k: [] for k in ("time", "step", "dt", "elevation", "pressure", "coverage",
+                                     "mass", "ke", "pe", "dev", "vmax", "n_fluid")}
+        self.attrs = dict(attrs or {})
+
+    def __call__(self, sim):
+        m = self.model
+        p, k = m.p, m.k
+        if self.gauges:
+            surface_elevation(self.gx, p.x, p.y, p.rho, p.mass, m.pressure, p.kind, m.cell_start,
+                              k, k.span, m.bounds[3], self._eta)
+        if self.probes:
+            probe_pressure(self.px, self.py, p.x, p.y, p.rho, p.mass, m.pressure, p.kind,
+                           m.cell_start, k, k.span, self._pp, self._pw)
+        mass, ke, pe, dev, vmax, nf = checks.fluid_diagnostics(p.x, p.y, p.vx, p.vy, p.rho, p.mass,
+                                                          p.kind, -k.gy, k.rho0)
+        r = self.rows
+        r["time"].append(m.time)
+        r["step"].append(m.steps)
+        r["dt"].append(m.last_dt)
+        r["elevation"].append(self._eta - m.scene.water.depth)
+        r["pressure"].append(self._pp.copy())
+        r["coverage"].append(self._pw.copy())
+        r["mass"].append(mass)
+        r["ke"].append(ke)
+        r["pe"].append(pe)
+        r["dev"].append(dev)
+        r["vmax"].append(vmax)
+        r["n_fluid"].append(nf)
+
+    def dataset(self) -> xr.Dataset:
+        r = self.rows
+        nt = len(r["time"])
+        ng, npb = len(self.gauges), len(self.probes)
+        elev = np.array(r["elevation"]).reshape(nt, ng)
+        pres = np.array(r["pressure"]).reshape(nt, npb)
+        cov = np.array(r["coverage"]).reshape(nt, npb)
+        ds = xr.Dataset(
+            {
+                "elevation": (("time", "gauge"), elev,
+                              {"units": "m", "long_name": "free-surface elevation above still water level"}),
+                "pressure": (("time", "probe"), pres,
+                             {"units": "Pa", "long_name": "gauge pressure, fluid-only Shepard interpolation"}),
+                "coverage": (("time", "probe"), cov,
+                             {"units": "1", "long_name": "fluid kernel coverage sum V_j W at the probe (1 wet, 0 dry)"}),
+                "step": ("time", np.array(r["step"], dtype=np.int64), {"units": "1", "long_name": "step number"}),
+                "dt": ("time", np.array(r["dt"]), {"units": "s", "long_name": "last time step"}),
+                "fluid_mass": ("time", np.array(r["mass"]), {"units": "kg m-1", "long_name": "fluid mass per unit width"}),
+                "kinetic_energy": ("time", np.array(r["ke"]), {"units": "J m-1", "long_name": "fluid kinetic energy per unit width"}),
+                "potential_energy": ("time", np.array(r["pe"]), {"units": "J m-1", "long_name": "fluid potential energy about the bed per unit width"}),
+                "max_density_deviation": ("time", np.array(r["dev"]), {"units": "1", "long_name": "largest |rho/rho0 - 1| over the fluid"}),
+                "max_speed": ("time", np.array(r["vmax"]), {"units": "m s-1", "long_name": "largest fluid particle speed"}),
+                "fluid_particles": ("time", np.array(r["n_fluid"], dtype=np.int64), {"units": "1", "long_name": "number of fluid particles"}),
+            },
+            coords={
+                "time": ("time", np.array(r["time"]), {"units": "s", "long_name": "simulated time"}),
+                "gauge": ("gauge", [g.name for g in self.gauges], {"long_name": "free-surface gauge"}),
+                "gauge_x": ("gauge", self.gx, {"units": "m", "long_name": "gauge position"}),
+                "probe": ("probe", [p.name for p in self.probes], {"long_name": "pressure probe"}),
+                "probe_x": ("probe", self.px, {"units": "m", "long_name": "probe x"}),
+                "probe_y": ("probe", self.py, {"units": "m", "long_name": "probe y"}),
+            },
+        )
+        ds.attrs.update(self.attrs)
+        return ds
+
+    def finalize(self, sim, status: str):
+        ds = self.dataset()
+        ds.attrs.update(output.provenance(self.model.scene))
+        ds.attrs.update(sim.run_attrs(status))
+        output.write_netcdf(ds, self.path)
+
+
+class SnapshotWriter:
+    """Particle snapshots at scheduled times -> fields.nc (float32, zlib), in particle-id order."""
+
+    def __init__(self, model: Model, path, every):
+        self.model = model
+        self.path = Path(path)
+        self.schedule = every
+        self.times = []
+        self.steps = []
+        self.fields = {k: [] for k in FIELD_NAMES + ("p",)}
+        self.kind = model.p.in_pid_order("kind")
+
+    def __call__(self, sim):
+        m = self.model
+        self.times.append(m.time)
+        self.steps.append(m.steps)
+        for name in FIELD_NAMES:
+            self.fields[name].append(m.p.in_pid_order(name))
+        p = np.empty(m.p.n)
+        p[m.p.pid] = m.pressure
+        self.fields["p"].append(p)
+
+    def dataset(self) -> xr.Dataset:
+        meta = {"x": ("m", "x position"), "y": ("m", "y position"), "vx": ("m s-1", "x velocity"),
+                "vy": ("m s-1", "y velocity"), "rho": ("kg m-3", "density"), "p": ("Pa", "pressure")}
+        n = self.model.p.n
+        data = {k: (("snapshot", "particle"), np.array(v).reshape(len(self.times), n),
+                    {"units": meta[k][0], "long_name": meta[k][1]}) for k, v in self.fields.items()}
+        data["kind"] = ("particle", self.kind.astype(np.int8),
+                        {"long_name": "particle kind", "flag_values": list(KIND_NAMES),
+                         "flag_meanings": " ".join(KIND_NAMES.values()) + " (3 + k: body k)"})
+        return xr.Dataset(data, coords={
+            "time": ("snapshot", np.array(self.times), {"units": "s", "long_name": "simulated time"}),
+            "step": ("snapshot", np.array(self.steps, dtype=np.int64), {"long_name": "step number"}),
+            "particle": ("particle", np.arange(n), {"long_name": "particle id"})})
+
+    def finalize(self, sim, status: str):
+        ds = self.dataset()
+        ds.attrs.update(output.provenance(self.model.scene))
+        ds.attrs.update(sim.run_attrs(status))
+        enc = {k: dict(output.ENCODING_FLOAT32) for k in self.fields}
+        output.write_netcdf(ds, self.path, encoding=enc)
+
+
+class Progress:
+    """Progress on a terminal (simulated time, steps/s, ETA) and a log line every few percent."""
+
+    def __init__(self, every_percent: float = 5.0, stream=None):
+        self.every = every_percent
+        self.stream = stream if stream is not None else sys.stderr
+        self.tty = hasattr(self.stream, "isatty") and self.stream.isatty()
+        self.next_percent = every_percent
+        self._last_tty = 0.0
+
+    def __call__(self, sim, force=False):
+        m = sim.model
+        frac = m.time / sim.stop_time
+        wall = _time.perf_counter() - sim.wall_start
+        rate = m.steps / wall if wall > 0 else 0.0
+        eta = wall * (1 - frac) / frac if frac > 0 else math.inf
+        line = (f"{sim.model.scene.name}: t = {m.time:.3f} / {sim.stop_time:.3f} s ({100 * frac:.0f} %), "
+                f"step {m.steps}, dt = {m.last_dt:.2e} s, {rate:.0f} steps/s, ETA {eta:.0f} s")
+        if self.tty and (wall - self._last_tty > 0.5 or force):
+            self.stream.write("\r" + line + " " * 4)
+            self.stream.flush()
+            self._last_tty = wall
+        if 100 * frac >= self.next_percent - 1e-9 or force:
+            log.info(line)
+            while self.next_percent <= 100 * frac + 1e-9:
+                self.next_percent += self.every
+            return True
+        return False
+
+
+# ----------------------------------------------------------------------------- simulation
+class Simulation:
+    def __init__(self, model: Model, stop_time: float, max_steps: int | None = None):
+        self.model = model
+        self.stop_time = float(stop_time)
+        self.max_steps = max_steps
+        self.outputs: dict = {}
+        self.callbacks: dict = {}
+        self.wall_start = None
+        self.wall_time = 0.0
+        self.status = "not started"
+        sc = model.scene
+        self._guard_args = (sc.fluid.reference_density, sc.numerics.density_bound,
+                            model.bounds[0], model.bounds[1], model.bounds[2],
+                            0.5 * sc.numerics.dx, sc.tank.length)
+
+    def run_attrs(self, status: str) -> dict:
+        m = self.model
+        return {"status": status, "wall_time_s": round(self.wall_time, 3), "steps": int(m.steps),
+                "pair_evaluations": int(m.evaluations), "sorts": int(m.sorts),
+                "simulated_time_s": float(m.time), "stop_time_s": self.stop_time,
+                "particles": int(m.p.n)}
+
+    def _check(self):
+        m = self.model
+        p = m.p
+        code, i, value = checks.guard(p.x, p.y, p.vx, p.vy, p.rho, p.kind, *self._guard_args)
+        if code == checks.OK:
+            return
+        pid = int(p.pid[i])
+        where = f"particle {pid} ({KIND_NAMES.get(int(p.kind[i]), 'body')}) at (x, y) = ({p.x[i]:.4f}, {p.y[i]:.4f}) m"
+        if code == checks.NOT_FINITE:
+            qty = FIELD_NAMES[int(value)]
+            what = f"{qty} is not finite"
+        elif code == checks.LEFT_DOMAIN:
+            qty = "position"
+            what = "left the domain"
+        elif code == checks.THROUGH_WALL:
+            qty = "position"
+            what = "passed through a wall"
+        else:
+            qty = "rho"
+            what = (f"density {value:.2f} kg/m3 deviates {abs(value / m.k.rho0 - 1):.3f} from rho0, "
+                    f"beyond numerics.density_bound = {m.scene.numerics.density_bound}")
+        msg = (f"run unstable at t = {m.time:.6f} s, step {m.steps} (dt = {m.last_dt:.3e} s): "
+               f"{where}: {what}")
+        raise InstabilityError(msg, m.time, m.steps, pid, qty)
+
+    def _next_output_time(self) -> float:
+        t = self.model.time
+        nxt = self.stop_time
+        for w in list(self.outputs.values()) + list(self.callbacks.values()):
+            sched = getattr(w, "schedule", None)
+            if sched is not None:
+                nxt = min(nxt, sched.next_after(t))
+        return nxt
+
+    def _fire(self):
+        t = self.model.time
+        for w in list(self.outputs.values()) + list(self.callbacks.values()):
+            sched = getattr(w, "schedule", None)
+            if sched is not None and sched.due(t):
+                w(self)
+
+    def _finalize(self, status):
+        self.status = status
+        self.wall_time = _time.perf_counter() - self.wall_start
+        for w in self.outputs.values():
+            w.finalize(self, status)
+
+    def run(self, progress: bool | Progress = False):
+        m = self.model
+        prog = progress if isinstance(progress, Progress) else (Progress(m.scene.output.progress_every)
+                                                                 if progress else None)
+        self.wall_start = _time.perf_counter()
+        self.status = "running"
+        try:
+            if m.steps == 0:
+                self._fire()
+            while m.time < self.stop_time - 1e-12:
+                if self.max_steps is not None and m.steps >= self.max_steps:
+                    break
+                dt_max = m.prepare()
+                t_next = self._next_output_time()
+                dt = min(dt_max, t_next - m.time)
+                m.advance(dt)
+                if abs(m.time - t_next) < 1e-9 * max(1.0, t_next):
+                    m.time = t_next  # land exactly on output times
+                self._check()
+                self._fire()
+                if prog is not None and prog(self):
+                    self._flush()
+            if prog is not None:
+                prog(self, force=True)
+                if prog.tty:
+                    prog.stream.write("\n")
+        except InstabilityError as exc:
+            log.error(str(exc))
+            self._finalize(f"failed: {exc}")
+            raise
+        except BaseException as exc:  # KeyboardInterrupt too: keep what we have
+            self._finalize(f"interrupted: {type(exc).__name__}: {exc}")
+            raise
+        self._finalize("completed")
+        return self
+
+    def _flush(self):
+        """Write what the time-series writers have so far (a killed run keeps it)."""
+        self.wall_time = _time.perf_counter() - self.wall_start
+        for w in self.outputs.values():
+            if isinstance(w, TimeSeriesWriter):
+                w.finalize(self, "running")
+
+
+def from_scene(scene, out_dir, progress=False) -> Simulation:
+    """The standard simulation of a scene: run.nc and fields.nc in out_dir."""
+    out_dir = Path(out_dir)
+    model = Model(scene)
+    sim = Simulation(model, stop_time=scene.run.duration, max_steps=scene.run.max_steps)
+    sim.outputs["series"] = TimeSeriesWriter(model, out_dir / "run.nc", Seconds(scene.output.every))
+    if scene.output.snapshot_times:
+        sim.outputs["fields"] = SnapshotWriter(model, out_dir / "fields.nc",
+                                               Times(scene.output.snapshot_times))
+    return sim
+
+
+__all__ = ["Simulation", "TimeSeriesWriter", "SnapshotWriter", "Seconds", "Times", "Progress",
+           "InstabilityError", "from_scene", "WALL_LAYERS"]

@@ -1,0 +1,1 @@
+../../src/sphtank/schemas/scene.schema.yaml
