@@ -62,6 +62,7 @@ class Numerics:
     integrator: str  # predictor_corrector | symplectic | verlet
     verlet_reset_every: int  # steps between Verlet's Euler resets
     xsph_epsilon: float  # XSPH factor, - (0 = off)
+    density_diffusion: float  # delta-SPH coefficient, - (0 = off)
     boundary_correction: BoundaryCorrection
     cells_per_support: int  # neighbour cells per 2h
     density_bound: float  # guard on |rho/rho0 - 1|, -

@@ -43,7 +43,9 @@ class Model:
         ncy = int(math.ceil((y1 - y0) / s))
         self.k = Constants(h=h, inv_h=1.0 / h, four_h2=4.0 * h * h, ad=ad, fc=fc, eta2=0.01 * h * h,
                            alpha=num.alpha, rho0=fl.reference_density, c0=scene.c0, b=scene.eos_b,
-                           gamma=fl.gamma, gx=0.0, gy=-fl.gravity, xsph=num.xsph_epsilon,
+                           gamma=fl.gamma, gx=0.0, gy=-fl.gravity, xsph=num.xsph_epsilon, ddt=num.density_diffusion,
+                           ddt_c=2.0 * num.density_diffusion * h * scene.c0,
+                           hydro_c=fl.reference_density * fl.gravity / scene.c0**2,
                            x0=x0, y0=y0, inv_s=1.0 / s, ncx=ncx, ncy=ncy, span=cps)
         self.bounds = (x0, x1, y0, y1)
         # buffers, allocated once

@@ -30,33 +30,23 @@ def fluid_block(scene: Scene):
 
 
 def tank_walls(scene: Scene):
-    """Two staggered layers of fixed boundary particles on the bed and both side walls.
+    """Two layers of fixed boundary particles on the bed and both side walls, on the
+    fluid lattice continued outwards: the first layer dx/2 outside the wall line, the
+    second dx further out, corners filled (as DualSPHysics lays them out).  Each has
+    m = rho0 dx^2 and a hydrostatic density where it touches the initial water.
 
-    The first layer lies dx/2 outside the wall line, offset by dx/2 along the wall from
-    the fluid lattice so that the first fluid row rests in its hollows (an aligned
-    layer leaves the fluid on top of its particles, an unstable equilibrium); the
-    second layer, dx further out, is staggered against the first (Crespo et al. 2007).
-    Each boundary particle has m = rho0 dx^2.
+    (A first layer staggered by dx/2 along the wall, so that the fluid rests in its
+    hollows, was tried: the fluid then settles by 1-4 mm at the start and still water
+    is no calmer; see the README's engine notes.)
     """
     t, n, w, f = scene.tank, scene.numerics, scene.water, scene.fluid
     dx = n.dx
-    xs, ys = [], []
-    nbx = int(round(t.length / dx))
-    nwy = int(round(t.height / dx))
-    for layer in range(WALL_LAYERS):
-        off = 0.0 if layer % 2 == 0 else 0.5  # first layer on the lattice nodes, second between
-        # bed: from outside the left wall to outside the right wall
-        i = np.arange(-WALL_LAYERS, nbx + WALL_LAYERS + 1 - (1 if off else 0))
-        xs.append((i + off) * dx)
-        ys.append(np.full(i.size, -(layer + 0.5) * dx))
-        # side walls, from the bed line up to the wall height
-        j = np.arange(0 if off == 0.0 else 0, nwy + 1 - (1 if off else 0))
-        for xw in (-(layer + 0.5) * dx, t.length + (layer + 0.5) * dx):
-            xs.append(np.full(j.size, xw))
-            ys.append((j + off) * dx)
-    x = np.concatenate(xs)
-    y = np.concatenate(ys)
-    # hydrostatic where the wall touches water initially, rho0 elsewhere
+    th = WALL_LAYERS * dx
+    bx, by = lattice(-th, t.length + th, -th, 0.0, dx)  # bed, corners included
+    lx, ly = lattice(-th, 0.0, 0.0, t.height, dx)
+    rx, ry = lattice(t.length, t.length + th, 0.0, t.height, dx)
+    x = np.concatenate([bx, lx, rx])
+    y = np.concatenate([by, ly, ry])
     wet = (y < w.depth) & (x > w.x_min - 2 * n.h) & (x < w.x_max + 2 * n.h)
     rho = np.where(wet, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
                                             scene.eos_b, f.gamma, f.gravity), f.reference_density)

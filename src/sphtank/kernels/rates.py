@@ -38,6 +38,9 @@ class Constants(NamedTuple):
     gx: float  # gravity vector, m/s2
     gy: float
     xsph: float  # XSPH epsilon (0 = off)
+    ddt: float  # delta-SPH density diffusion coefficient delta (0 = off)
+    ddt_c: float  # delta h c0 * 2, m^2/s
+    hydro_c: float  # rho0 g / c0^2, kg/m4 (hydrostatic part removed from the diffusion)
     x0: float  # cell grid origin, m
     y0: float
     inv_s: float  # 1 / cell size, 1/m
@@ -55,6 +58,8 @@ def pair_rates(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_start, cell_
         d v_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad W_ij       (3.2-3.5)
         (gravity is added by the caller; for body particles this is the force (6.1) / m_i)
         XSPH drift  eps sum_j (m_j / rhobar_ij) (v_j - v_i) W_ij over fluid j     (3.6)
+        optional density diffusion between fluid particles (delta-SPH; not in the paper):
+            + delta h c0 sum_j 2 (rho_j - rho_i - rho0 g (y_i - y_j)/c0^2) (r_ji . grad W_ij)/(r^2 + eta^2) V_j
     Boundary particles i: continuity from fluid and body neighbours only, plus the sums
         over fluid neighbours used by the density correction (5.2-5.7) in bsum.
     A boundary particle whose 2h block holds no fluid is skipped (all rates zero).
@@ -123,6 +128,11 @@ def pair_rates(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_start, cell_
                 mj = mass[j]
                 if moving:
                     d_rho += mj * fw * vdotr
+                    if k.ddt > 0.0 and kj == FLUID and ki == FLUID:
+                        # delta-SPH with the hydrostatic part removed (Fourtakas et al. 2019)
+                        rhoj = rho[j]
+                        drt = rhoj - rhoi - k.hydro_c * dy
+                        d_rho -= k.ddt_c * drt * fw * r2 / (r2 + k.eta2) * mj / rhoj
                     pij = pri + pr[j]
                     mu = k.h * vdotr / (r2 + k.eta2)
                     if vdotr < 0.0:

@@ -55,6 +55,8 @@ properties:
                    description: "time-stepping scheme (method.md 7.1-7.7)"}
       verlet_reset_every: {type: integer, minimum: 2, default: 40, description: "Verlet: an Euler step every N steps (method.md 7.5)"}
       xsph_epsilon: {type: number, minimum: 0, maximum: 1, default: 0.0, description: "XSPH velocity smoothing (method.md 3.6); 0 = off"}
+      density_diffusion: {type: number, minimum: 0, maximum: 1, default: 0.0,
+                          description: "delta-SPH density diffusion coefficient (Fourtakas et al. 2019 form; not in the paper); 0 = off"}
       boundary_correction:
         type: object
         additionalProperties: false

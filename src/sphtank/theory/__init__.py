@@ -1,0 +1,1 @@
+"""Analytical wave theory used to drive and check the tank (linear dispersion, wavemaker transfer, Stokes II)."""

@@ -1,0 +1,306 @@
+"""Linear (Airy) wave theory, wavemaker transfer functions and Stokes second order.
+
+Units are SI throughout: lengths in m, times in s, angles in rad, g in m/s^2.
+Depth d is the still-water depth, T the wave period, H the wave height (crest to
+trough), S0 the paddle stroke (peak-to-peak displacement).  Equation numbers refer
+to /work/shared/paper/method.md, section 8, unless stated otherwise.
+
+All functions accept numpy arrays and broadcast their arguments; they return a
+Python float when every argument is a scalar.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+G = 9.81
+"""Default gravitational acceleration (m/s^2)."""
+
+MADSEN_LIMIT = 8.0 * np.pi**2 / 3.0
+"""Upper bound of H L^2 / d^3 for Madsen's second-order piston theory (8.5)."""
+
+MICHE_COEFFICIENT = 0.142
+"""Miche's limiting steepness H/L in deep water."""
+
+# Explicit start of Guo (2002) for k d as a function of x = omega sqrt(d/g).
+_GUO_BETA = 2.4908
+
+
+def _out(x):
+    """Return a float for 0-d results, an ndarray otherwise."""
+    x = np.asarray(x, dtype=float)
+    return float(x) if x.ndim == 0 else x
+
+
+def _positive(name, value):
+    value = np.asarray(value, dtype=float)
+    if np.any(~(value > 0)):
+        raise ValueError(f"{name} must be positive (got {value!r})")
+    return value
+
+
+def _tanh_sech2(x):
+    """tanh(x) and sech(x)^2 for x >= 0, without overflow for large x."""
+    e = np.exp(-2.0 * x)
+    return np.tanh(x), 4.0 * e / (1.0 + e) ** 2
+
+
+def angular_frequency(period):
+    """omega = 2 pi / T (rad/s), as used in (8.1)."""
+    return _out(2.0 * np.pi / _positive("period", period))
+
+
+def wavenumber(period, depth, g=G):
+    """Wavenumber k (rad/m) of a linear wave: the root of (8.1), omega^2 = g k tanh(k d).
+
+    Solved for y = k d from the explicit approximation of Guo (2002),
+    y0 = x^2 (1 - exp(-x^beta))^(-1/beta), x = omega sqrt(d/g), beta = 2.4908
+    (error below 1 %), followed by Newton iterations on y tanh y = x^2 until the
+    correction is at the level of round-off (quadratic convergence: 3-4
+    iterations).  Valid for any depth; depth = inf gives the deep-water root
+    k = omega^2 / g.  Vectorised over period and depth (broadcast).
+    """
+    omega = 2.0 * np.pi / _positive("period", period)
+    depth = _positive("depth", depth)
+    omega, depth = np.broadcast_arrays(omega, depth)
+    k_deep = omega**2 / g
+    finite = np.isfinite(depth)
+    d = np.where(finite, depth, 1.0)
+    x = omega * np.sqrt(d / g)
+    x2 = x * x
+    y = x2 / (-np.expm1(-(x**_GUO_BETA))) ** (1.0 / _GUO_BETA)
+    for _ in range(60):
+        t = np.tanh(y)
+        f = y * t - x2
+        fp = t + y * (1.0 - t * t)
+        step = f / fp
+        y = y - step
+        if np.all(np.abs(step) <= 4.0 * np.finfo(float).eps * np.abs(y)):
+            break
+    else:  # pragma: no cover - Newton from Guo's start always converges
+        raise RuntimeError("dispersion relation: Newton iteration did not converge")
+    k = np.where(finite, y / d, k_deep)
+    return _out(k)
+
+
+def wavelength(period, depth, g=G):
+    """Linear wavelength L = 2 pi / k (m), k from (8.1)."""
+    return _out(2.0 * np.pi / np.asarray(wavenumber(period, depth, g)))
+
+
+def dispersion_from_k(k, depth, g=G):
+    """Angular frequency omega = sqrt(g k tanh(k d)) (rad/s) for a given wavenumber (8.1)."""
+    k = _positive("k", k)
+    depth = _positive("depth", depth)
+    return _out(np.sqrt(g * k * np.tanh(k * depth)))
+
+
+def phase_speed(period, depth, g=G):
+    """Phase speed c = omega / k = L / T (m/s), k from (8.1)."""
+    omega = 2.0 * np.pi / _positive("period", period)
+    return _out(omega / np.asarray(wavenumber(period, depth, g)))
+
+
+def _two_x_over_sinh_two_x(x):
+    """2x / sinh(2x) for x >= 0 (limits 1 at 0 and 0 at infinity)."""
+    x = np.asarray(x, dtype=float)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        r = 2.0 * x / np.sinh(2.0 * x)
+    r = np.where(x < 1e-8, 1.0, r)
+    return np.where(np.isinf(x), 0.0, r)
+
+
+def group_speed_factor(period, depth, g=G):
+    """n = Cg / c = (1/2) (1 + 2 k d / sinh(2 k d)), k from (8.1); 1 in shallow, 1/2 in deep water."""
+    k = np.asarray(wavenumber(period, depth, g))
+    return _out(0.5 * (1.0 + _two_x_over_sinh_two_x(k * np.asarray(depth, dtype=float))))
+
+
+def group_speed(period, depth, g=G):
+    """Group speed Cg = n c (m/s), n = (1/2)(1 + 2kd / sinh 2kd), k from (8.1)."""
+    return _out(np.asarray(group_speed_factor(period, depth, g)) * np.asarray(phase_speed(period, depth, g)))
+
+
+def group_speed_ratio(period, depth, harmonic=2, g=G):
+    """Cg(m omega) / Cg(omega) with m = harmonic: the flux weight of a free m-th harmonic.
+
+    Used by the energy-flux balance of the parameter study (NOTES.md, "Energy flux
+    (Table 5)"); 0.4730 for T = 1 s, d = 0.6 m, m = 2.  Both group speeds are
+    linear, with k from (8.1) at the respective frequency.
+    """
+    if not harmonic > 0:
+        raise ValueError("harmonic must be positive")
+    period = _positive("period", period)
+    return _out(np.asarray(group_speed(period / harmonic, depth, g)) / np.asarray(group_speed(period, depth, g)))
+
+
+# ----------------------------------------------------------------------------------
+# Wavemaker transfer functions (Biesel 1951)
+# ----------------------------------------------------------------------------------
+
+def piston_height_to_stroke(kd):
+    """Biesel's piston transfer function H/S0 = 2 (cosh 2kd - 1)/(sinh 2kd + 2kd) (8.2).
+
+    Evaluated in the overflow-free form 2 tanh^2(kd) / (tanh kd + kd sech^2 kd).
+    Limits: kd (shallow water), 2 (deep water).
+    """
+    kd = _positive("kd", kd)
+    t, s2 = _tanh_sech2(kd)
+    return _out(2.0 * t * t / (t + kd * s2))
+
+
+def flap_height_to_stroke(kd, hinge_ratio=0.0):
+    """First-order (Biesel) transfer function H/S of a flap; S is the stroke at the SWL.
+
+    The flap is hinged at height b = hinge_ratio * d above the bed; l = d - b is the
+    distance from the hinge to the SWL.  For 0 <= b < d the paddle displacement is
+    (S/2)(1 + z/l) for -l < z < 0 and zero below the hinge (a fixed wall); for b < 0
+    (hinge below the bed) the flap spans the whole depth.  Projecting the paddle
+    velocity on the progressive mode cosh k(d+z) of the potential gives, for any
+    displacement profile f(z) with f(0) = 1,
+
+        H/S = 4 sinh(kd) k INT_{-d}^{0} f(z) cosh k(d+z) dz / (sinh 2kd + 2kd),
+
+    which is (8.2) for f = 1 (piston), and for the hinged flap
+
+        H/S = 4 sinh(kd) [sinh kd - (cosh kd - cosh kb')/(k l)] / (sinh 2kd + 2kd),
+        b' = max(b, 0).
+
+    For a bed hinge (b = 0, l = d) this is the textbook form (Dean & Dalrymple)
+    H/S = (4 sinh kd / kd)(kd sinh kd - cosh kd + 1)/(sinh 2kd + 2kd).
+    Limits: shallow water H/S -> kd l/(2d) for b >= 0 (kd/2 for a bed hinge), i.e.
+    kd times the depth-mean displacement; deep water H/S -> 2 (1 - 1/(k l)),
+    so the approach to 2 is algebraic, not exponential as for the piston; b -> -inf
+    recovers the piston, b -> d gives 0.
+    Evaluated in a form free of overflow and of cancellation in cosh kd - cosh kb.
+    """
+    kd = _positive("kd", kd)
+    r = np.asarray(hinge_ratio, dtype=float)
+    if np.any(~(r < 1.0)):
+        raise ValueError("hinge_ratio = b/d must be < 1 (hinge below the still-water level)")
+    kd, r = np.broadcast_arrays(kd, r)
+    kl = kd * (1.0 - r)
+    kb = kd * np.maximum(r, 0.0)
+    # 1 - cosh(kb)/cosh(kd) = 2 sinh(p) sinh(q) / cosh(kd), p = (kd+kb)/2, q = (kd-kb)/2
+    p = 0.5 * (kd + kb)
+    q = 0.5 * (kd - kb)
+    one_minus_c = np.expm1(-2.0 * p) * np.expm1(-2.0 * q) / (1.0 + np.exp(-2.0 * kd))
+    t, s2 = _tanh_sech2(kd)
+    return _out(4.0 * t * (t - one_minus_c / kl) / (2.0 * t + 2.0 * kd * s2))
+
+
+def piston_stroke(H, T, d, g=G):
+    """Piston stroke S0 = H / m1(kd) (m), m1 from (8.2), k from (8.1)."""
+    k = np.asarray(wavenumber(T, d, g))
+    return _out(np.asarray(H, dtype=float) / np.asarray(piston_height_to_stroke(k * np.asarray(d, dtype=float))))
+
+
+def flap_stroke(H, T, d, hinge_height=0.0, g=G):
+    """Flap stroke S (m), peak-to-peak displacement at the SWL, for a flap hinged hinge_height (m) above the bed.
+
+    S = H / (H/S) with the first-order flap transfer function of
+    flap_height_to_stroke (method.md 8.2 generalised to a flap; k from (8.1)).
+    A negative hinge_height puts the hinge below the bed.
+    """
+    d = np.asarray(d, dtype=float)
+    k = np.asarray(wavenumber(T, d, g))
+    ratio = np.asarray(hinge_height, dtype=float) / d
+    return _out(np.asarray(H, dtype=float) / np.asarray(flap_height_to_stroke(k * d, ratio)))
+
+
+# ----------------------------------------------------------------------------------
+# Madsen (1971) second-order piston generation
+# ----------------------------------------------------------------------------------
+
+def madsen_second_order_amplitude(H, T, d, g=G):
+    """Amplitude a2 (m) of the sin(2 omega t + 2 delta) term of the piston motion (8.4).
+
+    a2 = (H^2 / (32 d)) [3 cosh kd / sinh^3 kd - 2 / m1],  m1 = H/S0 from (8.2).
+    Signed: the bracket changes sign at kd = 1.157, so a2 < 0 in deeper water
+    (e.g. kd = 2.45 for T = 1 s, d = 0.6 m); the motion is
+    X = (S0/2) sin(omega t + delta) + a2 sin(2 omega t + 2 delta).
+    """
+    H = np.asarray(H, dtype=float)
+    d = _positive("d", d)
+    kd = np.asarray(wavenumber(T, d, g)) * d
+    m1 = np.asarray(piston_height_to_stroke(kd))
+    with np.errstate(over="ignore"):
+        cosh_over_sinh3 = 1.0 / (np.sinh(kd) ** 2 * np.tanh(kd))
+    return _out(H**2 / (32.0 * d) * (3.0 * cosh_over_sinh3 - 2.0 / m1))
+
+
+def ursell_number(H, T, d, g=G):
+    """Ursell-type parameter U = H L^2 / d^3 (dimensionless), L from (8.1); compared with 8 pi^2/3 in (8.5)."""
+    d = _positive("d", d)
+    L = np.asarray(wavelength(T, d, g))
+    return _out(np.asarray(H, dtype=float) * L**2 / d**3)
+
+
+def madsen_valid(H, T, d, g=G):
+    """True where Madsen's second-order piston theory applies: H L^2 / d^3 < 8 pi^2 / 3 (8.5)."""
+    u = np.asarray(ursell_number(H, T, d, g))
+    valid = u < MADSEN_LIMIT
+    return bool(valid) if valid.ndim == 0 else valid
+
+
+def piston_displacement(t, H, T, d, phase=0.0, second_order=True, g=G):
+    """Piston position X(t) (m) and velocity u_p(t) (m/s), without ramp.
+
+    First order (8.3): X = (S0/2) sin(omega t + delta), S0 = H / m1 (8.2).
+    With second_order=True Madsen's term (8.4) is added:
+    X += a2 sin(2 omega t + 2 delta), a2 from madsen_second_order_amplitude.
+    delta is `phase` (rad).  A RuntimeWarning is issued when the second-order
+    term is requested outside the range (8.5).  Returns (X, u_p).
+    """
+    t = np.asarray(t, dtype=float)
+    omega = 2.0 * np.pi / np.asarray(_positive("T", T))
+    half_stroke = 0.5 * np.asarray(piston_stroke(H, T, d, g))
+    arg = omega * t + phase
+    x = half_stroke * np.sin(arg)
+    u = half_stroke * omega * np.cos(arg)
+    if second_order:
+        if not np.all(madsen_valid(H, T, d, g)):
+            warnings.warn(
+                "Madsen second-order piston theory used outside H L^2/d^3 < 8 pi^2/3 (method.md 8.5)",
+                RuntimeWarning,
+                stacklevel=2,
+            )
+        a2 = np.asarray(madsen_second_order_amplitude(H, T, d, g))
+        x = x + a2 * np.sin(2.0 * arg)
+        u = u + 2.0 * omega * a2 * np.cos(2.0 * arg)
+    return _out(x), _out(u)
+
+
+# ----------------------------------------------------------------------------------
+# Stokes second order and breaking
+# ----------------------------------------------------------------------------------
+
+def stokes2_elevation(x, t, H, T, d, g=G):
+    """Free-surface elevation (m) of a second-order Stokes wave travelling in +x.
+
+    eta = (H/2) cos(theta) + (pi H^2 / (8 L)) cosh kd (2 + cosh 2kd) / sinh^3 kd cos(2 theta),
+    theta = k x - omega t, k and L linear from (8.1) (standard Stokes second order;
+    the target of method.md 8.4, eta_T).  Evaluated as
+    (pi H^2/(8L)) (2 + 3/sinh^2 kd)/tanh kd cos 2theta, which tends to k H^2/8 cos 2theta
+    in deep water.
+    """
+    H = np.asarray(H, dtype=float)
+    d = _positive("d", d)
+    k = np.asarray(wavenumber(T, d, g))
+    L = 2.0 * np.pi / k
+    kd = k * d
+    omega = 2.0 * np.pi / np.asarray(T, dtype=float)
+    theta = k * np.asarray(x, dtype=float) - omega * np.asarray(t, dtype=float)
+    with np.errstate(over="ignore"):
+        inv_sinh2 = 1.0 / np.sinh(kd) ** 2
+    coeff = np.pi * H**2 / (8.0 * L) * (2.0 + 3.0 * inv_sinh2) / np.tanh(kd)
+    return _out(0.5 * H * np.cos(theta) + coeff * np.cos(2.0 * theta))
+
+
+def breaking_limit(T, d, g=G):
+    """Miche's limiting wave height H_max = 0.142 L tanh(kd) (m), L and k from (8.1)."""
+    d = _positive("d", d)
+    k = np.asarray(wavenumber(T, d, g))
+    return _out(MICHE_COEFFICIENT * 2.0 * np.pi / k * np.tanh(k * d))
