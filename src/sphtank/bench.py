@@ -1,0 +1,95 @@
+"""Engine benchmark (`sphtank bench`): speed of the time loop, never a test.
+
+Configurations (issue "Engine"): the still-water tank of validation case 2 (7 m x
+0.6 m at dx = 0.01 m, about 42k fluid particles) on 1 and 2 threads, and the dam
+break at dx = 0.01 with h = 1.5 dx and h = 1.3 dx.  For each: particles, steps, dt,
+wall time, particle-steps/s, directed neighbour pairs/s (full step and the rate
+evaluation alone), compile time (apart) and the projected wall time of 20 s.
+"""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numba
+import numpy as np
+
+from . import config
+from .model import Model
+from .output import provenance
+
+CASES = Path(__file__).resolve().parents[2] / "config" / "cases"
+
+
+def _scene(name, dx, h_over_dx=1.5, integrator="verlet"):
+    return config.load(CASES / f"{name}.yaml", {
+        "numerics": {"dx": dx, "h_over_dx": h_over_dx, "integrator": integrator},
+        "output": {"snapshot_times": []}})
+
+
+def measure(scene, steps, threads):
+    """Time `steps` steps of a scene after a warm-up; return a result row."""
+    from .kernels.rates import count_pairs, pair_rates
+
+    numba.set_num_threads(threads)
+    t0 = time.perf_counter()
+    model = Model(scene)
+    model.advance(model.prepare())
+    compile_s = time.perf_counter() - t0
+    for _ in range(20):  # past the start-up transient
+        model.advance(model.prepare())
+    ev0, so0 = model.evaluations, model.sorts
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        model.advance(model.prepare())
+    wall = time.perf_counter() - t0
+    evals = model.evaluations - ev0
+    counts = np.zeros(model.p.n, dtype=np.int64)
+    count_pairs(model.p.x, model.p.y, model.cell_of, model.cell_start, model.k, counts)
+    pairs = int(counts.sum())
+    # the rate evaluation alone, best of 5
+    p = model.p
+    best = np.inf
+    for _ in range(5):
+        t1 = time.perf_counter()
+        pair_rates(p.x, p.y, p.vx, p.vy, p.rho, p.mass, model.pr, model.cs, p.kind, model.cell_of,
+                   model.cell_start, model.cell_fluid, model.k, model.ax, model.ay, model.drho,
+                   model.xsx, model.xsy, model.mu_max, model.bsum)
+        best = min(best, time.perf_counter() - t1)
+    dt = model.last_dt
+    per_step = wall / steps
+    return {
+        "case": scene.name, "dx_m": scene.numerics.dx, "h_over_dx": scene.numerics.h_over_dx,
+        "integrator": scene.numerics.integrator, "threads": threads, "particles": int(p.n),
+        "fluid_particles": int(np.count_nonzero(p.kind == 0)), "steps": steps, "dt_s": dt,
+        "wall_s": round(wall, 4), "ms_per_step": round(1e3 * per_step, 4),
+        "particle_steps_per_s": round(p.n * steps / wall),
+        "directed_pairs_per_evaluation": pairs,
+        "directed_pairs_per_s_full_step": round(pairs * evals / wall),
+        "directed_pairs_per_s_rates_only": round(pairs / best),
+        "evaluations_per_step": evals / steps, "sorts_per_step": (model.sorts - so0) / steps,
+        "compile_s": round(compile_s, 2),
+        "projected_wall_s_for_20s": round(20.0 / dt * per_step, 1),
+    }
+
+
+def engine_benchmark(steps=200, quick=False):
+    dx = 0.02 if quick else 0.01
+    rows = []
+    for threads in (1, 2):
+        if threads > numba.config.NUMBA_NUM_THREADS:
+            continue
+        rows.append(measure(_scene("still_water", dx), steps, threads))
+    threads = min(2, numba.config.NUMBA_NUM_THREADS)
+    for hd in (1.5, 1.3):
+        rows.append(measure(_scene("dam_break", dx, h_over_dx=hd), steps, threads))
+    for r in rows:
+        print(f"{r['case']:12s} dx={r['dx_m']} h/dx={r['h_over_dx']} threads={r['threads']}: "
+              f"{r['particles']} particles, {r['ms_per_step']:.2f} ms/step, "
+              f"{r['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s, "
+              f"{r['directed_pairs_per_s_rates_only'] / 1e6:.0f} M pairs/s (rates), "
+              f"{r['directed_pairs_per_s_full_step'] / 1e6:.0f} M pairs/s (step), "
+              f"20 s in {r['projected_wall_s_for_20s']:.0f} s")
+    prov = provenance()
+    prov.pop("scene_yaml", None)
+    return {"benchmark": "engine", "rows": rows, "provenance": prov}

@@ -1,0 +1,165 @@
+"""Command line: sphtank run | check | inspect | bench."""
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+log = logging.getLogger("sphtank")
+
+
+def _set_threads(n):
+    import numba
+
+    if n:
+        numba.set_num_threads(min(int(n), numba.config.NUMBA_NUM_THREADS))
+    return numba.get_num_threads()
+
+
+def _overrides(pairs):
+    """--set numerics.dx=0.02 --set run.duration=2 -> nested dict (values parsed as YAML)."""
+    out: dict = {}
+    for item in pairs or []:
+        if "=" not in item:
+            raise SystemExit(f"--set {item!r}: expected KEY=VALUE, e.g. numerics.dx=0.02")
+        key, value = item.split("=", 1)
+        node = out
+        parts = key.split(".")
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+        node[parts[-1]] = yaml.safe_load(value)
+    return out
+
+
+def _load(args):
+    from .config import SceneError, load
+
+    try:
+        return load(args.case, _overrides(args.set))
+    except SceneError as exc:
+        print(f"sphtank: {exc}", file=sys.stderr)
+        raise SystemExit(2) from None
+
+
+def cmd_check(args):
+    """Validate a scene and print what a run would cost."""
+    from .model import Model
+
+    scene = _load(args)
+    threads = _set_threads(args.threads)
+    t0 = time.perf_counter()
+    model = Model(scene)
+    dt = model.prepare()
+    compile_s = time.perf_counter() - t0
+    model.advance(dt)
+    n_probe = 20
+    t0 = time.perf_counter()
+    for _ in range(n_probe):
+        model.advance(model.prepare())
+    per_step = (time.perf_counter() - t0) / n_probe
+    steps = scene.run.duration / dt
+    c = model.p.counts()
+    print(f"scene {scene.name}: valid ({scene.hash()})")
+    print(f"  particles: {c['total']} (fluid {c['fluid']}, wall {c['wall']}, paddle {c['paddle']}, body {c['body']})")
+    print(f"  dx = {scene.numerics.dx} m, h = {scene.numerics.h:.4g} m, c0 = {scene.c0:.4g} m/s, "
+          f"B = {scene.eos_b:.4g} Pa, integrator {scene.numerics.integrator}")
+    print(f"  first dt = {dt:.4e} s; about {steps:.0f} steps for {scene.run.duration} s")
+    print(f"  {per_step * 1e3:.2f} ms per step on {threads} thread(s) -> estimated wall time "
+          f"{steps * per_step:.0f} s (+ {compile_s:.1f} s start-up)")
+    return 0
+
+
+def cmd_run(args):
+    from .simulation import InstabilityError, from_scene
+
+    scene = _load(args)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    handler = logging.FileHandler(out / "run.log")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
+    log.addHandler(handler)
+    threads = _set_threads(args.threads)
+    (out / "case.yaml").write_text(scene.to_yaml())
+    log.info(f"case {scene.name} ({scene.hash()}) on {threads} thread(s) -> {out}")
+    sim = from_scene(scene, out)
+    try:
+        sim.run(progress=not args.quiet)
+    except InstabilityError as exc:
+        print(f"sphtank: {exc}", file=sys.stderr)
+        print(f"sphtank: results up to t = {exc.time:.4f} s are in {out}", file=sys.stderr)
+        return 3
+    log.info(f"done: {sim.model.steps} steps in {sim.wall_time:.1f} s")
+    return 0
+
+
+def cmd_inspect(args):
+    import xarray as xr
+
+    with xr.open_dataset(args.file, engine="netcdf4") as ds:
+        print(ds)
+        keys = ("case", "status", "git_commit", "git_dirty", "scene_hash", "dx_m", "steps",
+                "wall_time_s", "numba_threads", "cpu")
+        print("\nprovenance:")
+        for k in keys:
+            if k in ds.attrs:
+                print(f"  {k}: {ds.attrs[k]}")
+        for name in ("max_density_deviation", "max_speed", "fluid_mass", "kinetic_energy"):
+            if name in ds:
+                v = ds[name].values
+                print(f"  {name}: min {v.min():.6g}, max {v.max():.6g} {ds[name].attrs.get('units', '')}")
+    return 0
+
+
+def cmd_bench(args):
+    from .bench import engine_benchmark
+
+    result = engine_benchmark(steps=args.steps, quick=args.quick)
+    path = Path(args.out)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(result, indent=2) + "\n")
+    print(f"written {path}")
+    return 0
+
+
+def main(argv=None):
+    logging.basicConfig(level=logging.INFO, format="%(message)s", stream=sys.stderr)
+    parser = argparse.ArgumentParser(prog="sphtank", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    def scene_args(p):
+        p.add_argument("case", help="scene YAML file")
+        p.add_argument("--set", action="append", metavar="KEY=VALUE",
+                       help="override a scene value, e.g. --set numerics.dx=0.02 (repeatable)")
+        p.add_argument("--threads", type=int, default=None, help="numba threads (default: all)")
+
+    p = sub.add_parser("run", help="run a scene: run.nc (time series) and fields.nc (snapshots)")
+    scene_args(p)
+    p.add_argument("--out", required=True, help="output directory")
+    p.add_argument("--quiet", action="store_true", help="no progress line")
+    p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("check", help="validate a scene; print particle counts, h, c0, dt, wall time")
+    scene_args(p)
+    p.set_defaults(func=cmd_check)
+
+    p = sub.add_parser("inspect", help="summarise a run.nc or fields.nc")
+    p.add_argument("file")
+    p.set_defaults(func=cmd_inspect)
+
+    p = sub.add_parser("bench", help="engine benchmark -> results/benchmark/engine.json")
+    p.add_argument("--steps", type=int, default=200, help="timed steps per configuration")
+    p.add_argument("--quick", action="store_true", help="coarse tanks (dx = 0.02), for a smoke test")
+    p.add_argument("--out", default="results/benchmark/engine.json")
+    p.set_defaults(func=cmd_bench)
+
+    args = parser.parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,18 @@
+"""Shared fixtures: scenes from config/cases with overrides, and the reference data."""
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+CASES = ROOT / "config" / "cases"
+SHARED = ROOT.parent / "shared"
+
+
+@pytest.fixture
+def load_case():
+    from sphtank import config
+
+    def _load(name, **overrides):
+        return config.load(CASES / f"{name}.yaml", overrides or None)
+
+    return _load

@@ -1,0 +1,85 @@
+"""Engine facts: neighbour search against brute force, thread determinism, guards."""
+import numba
+import numpy as np
+import pytest
+import xarray as xr
+from scipy.spatial import cKDTree
+
+from sphtank import config, simulation
+from sphtank.kernels.rates import count_pairs
+from sphtank.model import Model
+
+
+def _scene(load_case, **over):
+    base = {"numerics": {"dx": 0.04}, "output": {"snapshot_times": []}}
+    return config.replace(load_case("still_water"), **config.merge(base, over))
+
+
+@pytest.mark.parametrize("cps", [1, 2])
+def test_cell_list_finds_every_pair_within_2h(load_case, cps):
+    scene = _scene(load_case, numerics={"dx": 0.04, "cells_per_support": cps})
+    m = Model(scene)
+    for _ in range(30):
+        m.advance(m.prepare())
+    m.prepare()
+    p = m.p
+    got = np.zeros(p.n, dtype=np.int64)
+    count_pairs(p.x, p.y, m.cell_of, m.cell_start, m.k, got)
+    tree = cKDTree(np.c_[p.x, p.y])
+    # pairs at exactly 2h (lattice diagonals) have W = 0 and may fall either side
+    lo = np.bincount(tree.query_pairs(2 * m.h * (1 - 1e-9), output_type="ndarray").ravel(), minlength=p.n)
+    hi = np.bincount(tree.query_pairs(2 * m.h * (1 + 1e-9), output_type="ndarray").ravel(), minlength=p.n)
+    assert np.all(got >= lo) and np.all(got <= hi)
+
+
+@pytest.mark.parametrize("integrator", ["verlet", "predictor_corrector", "symplectic"])
+def test_one_and_two_threads_agree_to_1e_12_over_100_steps(load_case, integrator):
+    if numba.config.NUMBA_NUM_THREADS < 2:
+        pytest.skip("needs two numba threads")
+    scene = _scene(load_case, numerics={"dx": 0.04, "integrator": integrator})
+    states = []
+    for threads in (1, 2):
+        numba.set_num_threads(threads)
+        m = Model(scene)
+        for _ in range(100):
+            m.advance(m.prepare())
+        order = np.argsort(m.p.pid)
+        states.append(np.stack([m.p.x[order], m.p.y[order], m.p.vx[order], m.p.vy[order], m.p.rho[order]]))
+    numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+    assert np.max(np.abs(states[0] - states[1])) <= 1e-12
+
+
+def test_density_guard_stops_run_and_keeps_results(load_case, tmp_path):
+    scene = _scene(load_case, numerics={"dx": 0.04, "density_bound": 0.001}, run={"duration": 1.0},
+                   output={"every": 0.001, "snapshot_times": [0.0]})
+    sim = simulation.from_scene(scene, tmp_path)
+    with pytest.raises(simulation.InstabilityError) as exc:
+        sim.run()
+    msg = str(exc.value)
+    assert "t = " in msg and "step" in msg and "particle" in msg and "density" in msg
+    assert exc.value.quantity == "rho" and exc.value.step > 0
+    run = xr.open_dataset(tmp_path / "run.nc", engine="netcdf4")
+    assert run.attrs["status"].startswith("failed")
+    assert run.sizes["time"] >= 1 and np.all(np.isfinite(run.fluid_mass.values))
+    assert xr.open_dataset(tmp_path / "fields.nc", engine="netcdf4").sizes["snapshot"] == 1
+
+
+def test_nan_guard_names_particle_and_quantity(load_case, tmp_path):
+    scene = _scene(load_case, run={"duration": 0.05})
+    sim = simulation.from_scene(scene, tmp_path)
+    m = sim.model
+    m.prepare()
+    k = int(np.flatnonzero(m.p.kind == 0)[10])
+    m.p.vx[k] = np.nan
+    with pytest.raises(simulation.InstabilityError) as exc:
+        sim.run()
+    assert exc.value.quantity in ("x", "vx", "rho", "y", "vy")
+    assert "not finite" in str(exc.value) and f"particle" in str(exc.value)
+
+
+def test_outputs_land_exactly_on_their_times(load_case, tmp_path):
+    scene = _scene(load_case, run={"duration": 0.1}, output={"every": 0.0125, "snapshot_times": []})
+    sim = simulation.from_scene(scene, tmp_path)
+    sim.run()
+    run = xr.open_dataset(tmp_path / "run.nc", engine="netcdf4")
+    np.testing.assert_allclose(run.time.values, np.arange(9) * 0.0125, atol=1e-12)

@@ -1,0 +1,69 @@
+"""Still water, 0.6 m deep, dx = 0.02 m, 5 s: the engine must hold hydrostatics."""
+import numpy as np
+import pytest
+import xarray as xr
+
+from sphtank import simulation
+
+RHO0, G, DEPTH = 1000.0, 9.81, 0.6
+
+
+@pytest.fixture(scope="module")
+def still_water(tmp_path_factory):
+    from sphtank import config
+    from conftest import CASES
+
+    scene = config.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.02}, "run": {"duration": 5.0},
+                                                     "output": {"snapshot_times": [0.0, 5.0]}})
+    out = tmp_path_factory.mktemp("still_water")
+    sim = simulation.from_scene(scene, out)
+    sim.run()
+    run = xr.open_dataset(out / "run.nc", engine="netcdf4")
+    fields = xr.open_dataset(out / "fields.nc", engine="netcdf4")
+    return scene, run, fields
+
+
+@pytest.mark.parametrize("probe, y", [("p_0.1", 0.1), ("p_0.3", 0.3)])
+def test_pressure_is_hydrostatic_within_2pct(still_water, probe, y):
+    # averaged over the last second: the column rings acoustically with period 4 d / c0 = 0.1 s
+    _, run, _ = still_water
+    last = run.pressure.sel(probe=probe).where(run.time >= run.time[-1] - 1.0, drop=True)
+    ref = RHO0 * G * (DEPTH - y)
+    assert abs(float(last.mean()) / ref - 1.0) < 0.02
+
+
+def test_no_fluid_below_bed_or_inside_a_wall(still_water):
+    scene, _, fields = still_water
+    fluid = fields.kind == 0
+    x = fields.x.where(fluid)
+    y = fields.y.where(fluid)
+    half = 0.5 * scene.numerics.dx
+    assert float(y.min()) > -half
+    assert float(x.min()) > -half and float(x.max()) < scene.tank.length + half
+
+
+def test_mean_free_surface_within_half_dx_of_start(still_water):
+    scene, run, _ = still_water
+    mean_level = run.elevation.isel(time=slice(-50, None)).mean()
+    assert abs(float(mean_level)) < 0.5 * scene.numerics.dx
+
+
+def test_fluid_mass_is_conserved_exactly(still_water):
+    _, run, _ = still_water
+    m = run.fluid_mass.values
+    assert np.all(m == m[0]) and np.all(run.fluid_particles.values == run.fluid_particles.values[0])
+
+
+def test_peak_speed_below_2pct_of_shallow_water_speed_after_1s(still_water):
+    _, run, _ = still_water
+    vmax = run.max_speed.where(run.time >= 1.0, drop=True)
+    assert float(vmax.max()) < 0.02 * np.sqrt(G * DEPTH)
+
+
+def test_outputs_describe_themselves(still_water):
+    scene, run, fields = still_water
+    assert run.attrs["status"] == "completed" and run.attrs["case"] == scene.name
+    assert run.attrs["scene_hash"] == scene.hash()
+    for name, var in run.data_vars.items():
+        assert "units" in var.attrs and "long_name" in var.attrs, name
+    assert fields.sizes["snapshot"] == 2 and fields.x.dtype == np.float32
