@@ -1,0 +1,15 @@
+# sphtank workflow: the whole study as one DAG.  Thin on purpose: config + rule files.
+#   snakemake --cores 2                          # paper profile (dx = 0.01 m)
+#   snakemake --cores 2 --config profile=quick   # dx = 0.02 m
+from snakemake.utils import validate
+
+configfile: "config/config.yaml"
+validate(config, "workflow/schemas/config.schema.yaml")
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/engine.smk"
+
+
+rule all:
+    input:
+        expand("results/{profile}/cases/{case}/run.nc", profile=PROFILE, case=config["engine_cases"]),

@@ -1,0 +1,29 @@
+# Scenes of a profile and their runs.
+
+rule write_case:
+    input:
+        base="config/cases/{case}.yaml",
+    output:
+        "results/{profile}/cases/{case}/case.yaml",
+    params:
+        overrides=lambda w: config["profiles"][w.profile],
+    log:
+        "results/{profile}/logs/write_case/{case}.log",
+    script:
+        "../scripts/write_case.py"
+
+
+rule run_case:
+    input:
+        case="results/{profile}/cases/{case}/case.yaml",
+    output:
+        run="results/{profile}/cases/{case}/run.nc",
+    params:
+        solver=SOLVER_HASH,
+    log:
+        "results/{profile}/logs/run_case/{case}.log",
+    benchmark:
+        "results/{profile}/benchmarks/run_case/{case}.tsv"
+    threads: 2
+    script:
+        "../scripts/run_case.py"

@@ -1,0 +1,15 @@
+"""run_case: run one validated scene -> run.nc (+ fields.nc when it asks for snapshots)."""
+import logging
+from pathlib import Path
+
+import numba
+
+from sphtank import config
+from sphtank.simulation import from_scene
+
+numba.set_num_threads(min(snakemake.threads, numba.config.NUMBA_NUM_THREADS))
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,
+                    format="%(asctime)s %(levelname)s %(message)s")
+scene = config.load(snakemake.input.case)
+out = Path(snakemake.output.run).parent
+from_scene(scene, out).run(progress=True)
