@@ -5,7 +5,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 CASES = ROOT / "config" / "cases"
-SHARED = ROOT.parent / "shared"
+REFERENCE = ROOT / "config" / "reference"
 
 
 @pytest.fixture

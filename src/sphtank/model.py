@@ -16,10 +16,12 @@ from .kernels import wendland
 from .kernels.boundary import FORMS, correct_boundary_density
 from .kernels.cells import permute_rows, sort_by_cell
 from .kernels.eos import update_pressure
-from .kernels.rates import N_BSUM, Constants, pair_rates, step_limits
+from .kernels.rates import (N_BSUM, N_CBUF, PAD, Constants, block_max, chunk_cells_by_particles,
+                            pair_rates, step_limits)
 from .particles import Particles
 
 SKIN = 0.1  # cell list skin in units of h: re-sort when particles may have moved skin/2
+CHUNKS = 16  # runs of cells for the parallel pair loop (any number gives the same result)
 
 
 class Model:
@@ -46,7 +48,8 @@ class Model:
                            gamma=fl.gamma, gx=0.0, gy=-fl.gravity, xsph=num.xsph_epsilon, ddt=num.density_diffusion,
                            ddt_c=2.0 * num.density_diffusion * h * scene.c0,
                            hydro_c=fl.reference_density * fl.gravity / scene.c0**2,
-                           x0=x0, y0=y0, inv_s=1.0 / s, ncx=ncx, ncy=ncy, span=cps)
+                           x0=x0, y0=y0, inv_s=1.0 / s, ncx=ncx, ncy=ncy, span=cps,
+                           skin=self.skin)
         self.bounds = (x0, x1, y0, y1)
         # buffers, allocated once
         self.cell_of = np.zeros(n, dtype=np.int64)
@@ -64,6 +67,8 @@ class Model:
         self.rates = (self.ax, self.ay, self.drho, self.xsx, self.xsy)
         self.mu_max = np.zeros(n)
         self.bsum = np.zeros((N_BSUM, n))
+        self.chunk_cells = np.zeros(CHUNKS + 1, dtype=np.int64)
+        self.buf = np.zeros((CHUNKS, N_CBUF, 0))
         self.form = FORMS[num.boundary_correction.form]
         self.scheme = integrator.make(num)
         self.time = 0.0
@@ -90,14 +95,18 @@ class Model:
         permute_rows(p.i, self._order, self._iscratch)
         # per-particle derived arrays follow the particles
         self.eos()
+        chunk_cells_by_particles(self.cell_start, CHUNKS, self.chunk_cells)
+        need = block_max(self.cell_start, k.ncx, k.ncy, k.span) + PAD
+        if need > self.buf.shape[2]:
+            self.buf = np.zeros((CHUNKS, N_CBUF, int(need * 1.25) + PAD))
         self.sorts += 1
         self._moved = 0.0
 
     def evaluate(self):
         """Rates at the current state (one pair loop)."""
         p = self.p
-        pair_rates(p.x, p.y, p.vx, p.vy, p.rho, p.mass, self.pr, self.cs, p.kind, self.cell_of,
-                   self.cell_start, self.cell_fluid, self.k, self.ax, self.ay, self.drho,
+        pair_rates(p.x, p.y, p.vx, p.vy, p.rho, p.mass, self.pr, self.cs, p.kind, self.cell_start,
+                   self.cell_fluid, self.chunk_cells, self.buf, self.k, self.ax, self.ay, self.drho,
                    self.xsx, self.xsy, self.mu_max, self.bsum)
         self.evaluations += 1
 

@@ -6,9 +6,9 @@ from sphtank.model import Model
 
 
 def test_surge_front_follows_koshizuka_oka(load_case):
-    from conftest import SHARED
+    from conftest import REFERENCE
 
-    ref = np.loadtxt(SHARED / "reference" / "dambreak_front_koshizuka_oka_1996.txt", skiprows=2)
+    ref = np.loadtxt(REFERENCE / "dambreak_front_koshizuka_oka_1996.txt", skiprows=2)
     scene = load_case("dam_break", numerics={"dx": 0.02}, output={"snapshot_times": []})
     # the last point (4.132 m at 0.751 s) lies beyond the 4 m tank's end wall: not comparable
     ref = ref[ref[:, 1] < scene.tank.length - 2 * scene.numerics.h]

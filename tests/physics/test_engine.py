@@ -83,3 +83,30 @@ def test_outputs_land_exactly_on_their_times(load_case, tmp_path):
     sim.run()
     run = xr.open_dataset(tmp_path / "run.nc", engine="netcdf4")
     np.testing.assert_allclose(run.time.values, np.arange(9) * 0.0125, atol=1e-12)
+
+
+@pytest.mark.parametrize("extras", [(0.0, 0.0), (0.5, 0.1)])
+def test_fast_pair_kernel_equals_reference_loop(load_case, extras):
+    """The vectorised per-cell kernel computes the same rates as the plain gather loop
+    (to round-off), in a dam break where fluid, walls and free surface all meet."""
+    from sphtank.kernels.rates import pair_rates_reference
+
+    xsph, ddt = extras
+    scene = config.replace(load_case("dam_break"), numerics={"dx": 0.04, "xsph_epsilon": xsph,
+                                                             "density_diffusion": ddt},
+                           output={"snapshot_times": []})
+    m = Model(scene)
+    for _ in range(300):
+        m.advance(m.prepare())
+    m.prepare()
+    p = m.p
+    ref = [np.zeros(p.n) for _ in range(6)]
+    bsum = np.zeros_like(m.bsum)
+    pair_rates_reference(p.x, p.y, p.vx, p.vy, p.rho, p.mass, m.pr, m.cs, p.kind, m.cell_of,
+                         m.cell_start, m.cell_fluid, m.k, *ref, bsum)
+    m.evaluate()
+    for got, want in zip([m.ax, m.ay, m.drho, m.xsx, m.xsy], ref[:5]):
+        assert np.max(np.abs(got - want)) <= 1e-11 * (np.max(np.abs(want)) + 1e-30)
+    np.testing.assert_allclose(m.bsum, bsum, rtol=1e-11, atol=1e-9)
+    # |mu|max: the fast kernel's 8-norm bound lies between the max and 1.6 times it
+    assert np.all(m.mu_max >= ref[5] * (1 - 1e-12)) and np.all(m.mu_max <= 1.6 * ref[5] + 1e-12)

@@ -19,7 +19,7 @@ from sphtank.theory.mei_black import (
 )
 
 REF = dict(depth=0.4, breadth=0.5, period=1.2, draft=0.1)
-PROBES_CSV = Path("/work/shared/paper/table1_pressure_probes.csv")
+PROBES_CSV = Path(__file__).resolve().parents[2] / "config" / "reference" / "paper" / "table1_pressure_probes.csv"
 
 
 def _gauss_integral(f, a, b, panels=40, order=200):

@@ -15,16 +15,25 @@ def tait_density(p, rho0, b, gamma):
     return rho0 * (1.0 + p / b) ** (1.0 / gamma)
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, parallel=True, error_model="numpy")
 def update_pressure(rho, rho0, b, gamma, c0, p, pr, cs):
-    """p (2.1), p/rho^2 for the momentum sum (3.2), local sound speed c0 (rho/rho0)^((gamma-1)/2) (2.4)."""
+    """p (2.1), p/rho^2 for the momentum sum (3.2), local sound speed c0 (rho/rho0)^((gamma-1)/2) (2.4).
+    gamma = 7 (the paper's) takes products instead of pow."""
     e = 0.5 * (gamma - 1.0)
+    seven = gamma == 7.0
     for i in prange(rho.shape[0]):
         r = rho[i]
         s = r / rho0
-        p[i] = b * (s**gamma - 1.0)
-        pr[i] = p[i] / (r * r)
-        cs[i] = c0 * s**e
+        if seven:
+            s3 = s * s * s
+            pi = b * (s3 * s3 * s - 1.0)
+            ci = c0 * s3
+        else:
+            pi = b * (s**gamma - 1.0)
+            ci = c0 * s**e
+        p[i] = pi
+        pr[i] = pi / (r * r)
+        cs[i] = ci
 
 
 def hydrostatic_density(depth_below_surface, rho0, b, gamma, g):
