@@ -29,7 +29,7 @@ def _scene(name, dx, h_over_dx=1.5, integrator="verlet"):
 
 def measure(scene, steps, threads):
     """Time `steps` steps of a scene after a warm-up; return a result row."""
-    from .kernels.rates import count_pairs, pair_rates
+    from .kernels.rates import count_pairs
 
     numba.set_num_threads(threads)
     t0 = time.perf_counter()
@@ -52,9 +52,7 @@ def measure(scene, steps, threads):
     best = np.inf
     for _ in range(5):
         t1 = time.perf_counter()
-        pair_rates(p.x, p.y, p.vx, p.vy, p.rho, p.mass, model.pr, model.cs, p.kind, model.cell_of,
-                   model.cell_start, model.cell_fluid, model.k, model.ax, model.ay, model.drho,
-                   model.xsx, model.xsy, model.mu_max, model.bsum)
+        model.evaluate()
         best = min(best, time.perf_counter() - t1)
     dt = model.last_dt
     per_step = wall / steps

@@ -93,3 +93,9 @@ def test_outputs_describe_themselves(still_water):
     for name, var in run.data_vars.items():
         assert "units" in var.attrs and "long_name" in var.attrs, name
     assert fields.sizes["snapshot"] == 2 and fields.x.dtype == np.float32
+
+
+def test_gauge_reads_initial_level_well_below_dx(still_water):
+    # at t = 0 the lattice fills exactly 0 <= y <= d: the coverage-1/2 surface is at y = d
+    scene, run, _ = still_water
+    assert float(abs(run.elevation.isel(time=0)).max()) < 0.05 * scene.numerics.dx
