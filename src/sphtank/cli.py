@@ -75,7 +75,7 @@ def cmd_check(args):
 
 
 def cmd_run(args):
-    from .simulation import InstabilityError, from_scene
+    from .simulation import InstabilityError, Progress, from_scene
 
     scene = _load(args)
     out = Path(args.out)
@@ -88,7 +88,7 @@ def cmd_run(args):
     log.info(f"case {scene.name} ({scene.hash()}) on {threads} thread(s) -> {out}")
     sim = from_scene(scene, out)
     try:
-        sim.run(progress=not args.quiet)
+        sim.run(progress=Progress(scene.output.progress_every, terminal=not args.quiet))
     except InstabilityError as exc:
         print(f"sphtank: {exc}", file=sys.stderr)
         print(f"sphtank: results up to t = {exc.time:.4f} s are in {out}", file=sys.stderr)
@@ -140,7 +140,7 @@ def main(argv=None):
     p = sub.add_parser("run", help="run a scene: run.nc (time series) and fields.nc (snapshots)")
     scene_args(p)
     p.add_argument("--out", required=True, help="output directory")
-    p.add_argument("--quiet", action="store_true", help="no progress line")
+    p.add_argument("--quiet", action="store_true", help="no progress line on the terminal (the log keeps its lines)")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("check", help="validate a scene; print particle counts, h, c0, dt, wall time")

@@ -8,7 +8,6 @@ stated once, in the field comments below and in the schema's descriptions.
 from __future__ import annotations
 
 import copy
-import dataclasses
 import hashlib
 import json
 import math
@@ -100,6 +99,25 @@ class Gauge:
 
 
 @dataclass(frozen=True)
+class Wavemaker:
+    type: str  # piston
+    x: float  # rest position of the paddle face, m
+    wave_height: float  # H, m
+    wave_period: float  # T, s
+    stroke: float | None  # S0 override, m
+    second_order: bool  # Madsen's term
+    ramp_periods: float  # ramp length, periods
+    phase: float  # rad
+
+
+@dataclass(frozen=True)
+class Damping:
+    x_start: float  # m
+    length: float  # m
+    strength: float  # beta_max, 1/s
+
+
+@dataclass(frozen=True)
 class Scene:
     name: str
     description: str
@@ -111,6 +129,8 @@ class Scene:
     output: Output
     probes: tuple[Probe, ...]
     gauges: tuple[Gauge, ...]
+    wavemaker: Wavemaker | None = None
+    damping: Damping | None = None
     source: dict = field(repr=False, compare=False, default_factory=dict)  # the validated YAML, defaults filled
 
     @property
@@ -203,6 +223,8 @@ def validate(doc: dict) -> dict:
         raise SceneError("invalid scene:\n  " + "\n  ".join(_describe(e) for e in errors))
     doc = _fill_defaults(copy.deepcopy(doc), sch)
     doc["water"].setdefault("x_max", doc["tank"]["length"])
+    if "wavemaker" in doc and doc["water"]["x_min"] < doc["wavemaker"]["x"]:
+        doc["water"]["x_min"] = doc["wavemaker"]["x"]  # the water starts at the paddle face
     doc["numerics"].setdefault("sound_speed_depth", doc["water"]["depth"])
     _check_geometry(doc)
     return doc
@@ -224,6 +246,16 @@ def _check_geometry(doc: dict) -> None:
         if size < 4 * dx:
             problems.append(f"{key} = {size!r}: must hold at least 4 particle spacings "
                             f"(>= {4 * dx!r} at numerics.dx = {dx!r})")
+    wm = doc.get("wavemaker")
+    if wm is not None:
+        if wm["x"] < 3 * dx + 0.5 * wm.get("stroke", 0.0):
+            problems.append(f"wavemaker.x = {wm['x']!r}: the paddle needs room behind it; must be >= "
+                            f"3 dx + stroke/2 = {3 * dx + 0.5 * wm.get('stroke', 0.0):.4g}")
+        if wm["x"] >= length - 4 * dx:
+            problems.append(f"wavemaker.x = {wm['x']!r}: must be < tank.length - 4 dx = {length - 4 * dx:.4g}")
+    dz = doc.get("damping")
+    if dz is not None and dz["x_start"] >= length:
+        problems.append(f"damping.x_start = {dz['x_start']!r}: must be < tank.length = {length!r}")
     out = doc["output"]
     for i, t in enumerate(out["snapshot_times"]):
         if t > doc["run"]["duration"]:
@@ -268,6 +300,8 @@ def from_dict(doc: dict) -> Scene:
                       progress_every=out["progress_every"]),
         probes=tuple(Probe(**p) for p in d["probes"]),
         gauges=tuple(Gauge(**g) for g in d["gauges"]),
+        wavemaker=Wavemaker(**{"stroke": None, **d["wavemaker"]}) if "wavemaker" in d else None,
+        damping=Damping(**d["damping"]) if "damping" in d else None,
         source=d,
     )
 
@@ -302,5 +336,4 @@ def replace(scene: Scene, **overrides) -> Scene:
     return from_dict(merge(scene.source, overrides))
 
 
-__all__ = ["Scene", "SceneError", "load", "from_dict", "validate", "replace", "merge", "schema",
-           "dataclasses"]
+__all__ = ["Scene", "SceneError", "load", "from_dict", "validate", "replace", "merge", "schema"]

@@ -10,18 +10,19 @@ import math
 
 import numpy as np
 
-from . import integrator, scene as scene_fill
+from . import integrator, scene as scene_fill, wavemaker
 from .config import Scene
 from .kernels import wendland
 from .kernels.boundary import FORMS, correct_boundary_density
 from .kernels.cells import permute_rows, sort_by_cell
+from .kernels.damping import damp_velocities
 from .kernels.eos import update_pressure
-from .kernels.rates import (N_BSUM, N_CBUF, PAD, Constants, block_max, chunk_cells_by_particles,
-                            pair_rates, step_limits)
+from .kernels.paddle import move_piston
+from .kernels.rates import (LIST_PAD, N_BSUM, Constants, build_neighbour_lists, pair_rates,
+                            step_limits)
 from .particles import Particles
 
 SKIN = 0.1  # cell list skin in units of h: re-sort when particles may have moved skin/2
-CHUNKS = 16  # runs of cells for the parallel pair loop (any number gives the same result)
 
 
 class Model:
@@ -67,10 +68,17 @@ class Model:
         self.rates = (self.ax, self.ay, self.drho, self.xsx, self.xsy)
         self.mu_max = np.zeros(n)
         self.bsum = np.zeros((N_BSUM, n))
-        self.chunk_cells = np.zeros(CHUNKS + 1, dtype=np.int64)
-        self.buf = np.zeros((CHUNKS, N_CBUF, 0))
+        # neighbour lists within 2h + skin, rebuilt at every sort
+        self.nbr = np.zeros((n, 4 * LIST_PAD), dtype=np.int32)
+        self.nbr_count = np.zeros(n, dtype=np.int64)
+        self.nbr_moving = np.zeros(n, dtype=np.int64)
+        self._reach2 = (2.0 * h + self.skin) ** 2
         self.form = FORMS[num.boundary_correction.form]
         self.scheme = integrator.make(num)
+        wm = scene.wavemaker
+        self.wavemaker = None if wm is None else wavemaker.Piston.for_wave(
+            wm.wave_height, wm.wave_period, scene.water.depth, fl.gravity, ramp_periods=wm.ramp_periods,
+            second_order=wm.second_order, stroke=wm.stroke, phase=wm.phase)
         self.time = 0.0
         self.steps = 0
         self.sorts = 0
@@ -95,19 +103,22 @@ class Model:
         permute_rows(p.i, self._order, self._iscratch)
         # per-particle derived arrays follow the particles
         self.eos()
-        chunk_cells_by_particles(self.cell_start, CHUNKS, self.chunk_cells)
-        need = block_max(self.cell_start, k.ncx, k.ncy, k.span) + PAD
-        if need > self.buf.shape[2]:
-            self.buf = np.zeros((CHUNKS, N_CBUF, int(need * 1.25) + PAD))
+        while True:
+            longest = build_neighbour_lists(p.x, p.y, p.kind, self.cell_of, self.cell_start, k,
+                                            self._reach2, self.nbr, self.nbr_count, self.nbr_moving)
+            if longest <= self.nbr.shape[1]:
+                break
+            width = ((int(longest * 1.25) + LIST_PAD - 1) // LIST_PAD + 1) * LIST_PAD
+            self.nbr = np.zeros((p.n, width), dtype=np.int32)
         self.sorts += 1
         self._moved = 0.0
 
     def evaluate(self):
         """Rates at the current state (one pair loop)."""
         p = self.p
-        pair_rates(p.x, p.y, p.vx, p.vy, p.rho, p.mass, self.pr, self.cs, p.kind, self.cell_start,
-                   self.cell_fluid, self.chunk_cells, self.buf, self.k, self.ax, self.ay, self.drho,
-                   self.xsx, self.xsy, self.mu_max, self.bsum)
+        pair_rates(p.x, p.y, p.vx, p.vy, p.rho, p.mass, self.pr, self.cs, p.kind, self.nbr,
+                   self.nbr_count, self.nbr_moving, self.k, self.ax, self.ay, self.drho, self.xsx,
+                   self.xsy, self.mu_max, self.bsum)
         self.evaluations += 1
 
     def add_gravity(self):
@@ -126,7 +137,10 @@ class Model:
         self.eos()
 
     def move_boundaries(self, t):
-        """Prescribed boundary kinematics at time t (fixed walls only: nothing to do)."""
+        """Prescribed boundary kinematics at time t: the paddle, if the scene has one."""
+        if self.wavemaker is not None:
+            disp, vel = self.wavemaker.motion(t)
+            move_piston(self.p.x, self.p.vx, self.p.x_ref, self.p.kind, disp, vel)
 
     # ------------------------------------------------------------------ a step
     def prepare(self) -> float:
@@ -141,6 +155,10 @@ class Model:
         """Advance by dt using the rates of prepare()."""
         fmax, _, _, vmax = self.limits
         self.scheme.step(self, dt)
+        dz = self.scene.damping
+        if dz is not None:
+            damp_velocities(self.p.x, self.p.vx, self.p.vy, self.p.kind, dz.x_start, dz.length,
+                            dz.strength, dt)
         move = dt * (vmax + dt * fmax)
         self._last_step_move = move
         self._moved += move

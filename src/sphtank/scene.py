@@ -5,7 +5,7 @@ import numpy as np
 
 from .config import Scene
 from .kernels.eos import hydrostatic_density
-from .particles import FLUID, WALL, Particles, concatenate
+from .particles import FLUID, PADDLE, WALL, Particles, concatenate
 
 WALL_LAYERS = 2
 
@@ -54,6 +54,22 @@ def tank_walls(scene: Scene):
                 kind=np.full(x.size, WALL))
 
 
+def paddle(scene: Scene):
+    """Two layers of moving boundary particles behind the paddle face x_p, from the bed up
+    to the wall height: x = x_p - dx/2 and x_p - 3 dx/2 (method.md 4, 8)."""
+    t, n, w, f = scene.tank, scene.numerics, scene.water, scene.fluid
+    dx = n.dx
+    xp = scene.wavemaker.x
+    x, y = lattice(xp - WALL_LAYERS * dx, xp, 0.0, t.height, dx)
+    rho = np.where(y < w.depth, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
+                                                    scene.eos_b, f.gamma, f.gravity), f.reference_density)
+    return dict(x=x, y=y, rho=rho, mass=np.full(x.size, f.reference_density * dx**2),
+                kind=np.full(x.size, PADDLE))
+
+
 def build(scene: Scene) -> Particles:
     """All particles of a scene."""
-    return concatenate([fluid_block(scene), tank_walls(scene)])
+    parts = [fluid_block(scene), tank_walls(scene)]
+    if scene.wavemaker is not None:
+        parts.append(paddle(scene))
+    return concatenate(parts)

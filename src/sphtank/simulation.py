@@ -212,10 +212,10 @@ class SnapshotWriter:
 class Progress:
     """Progress on a terminal (simulated time, steps/s, ETA) and a log line every few percent."""
 
-    def __init__(self, every_percent: float = 5.0, stream=None):
+    def __init__(self, every_percent: float = 5.0, stream=None, terminal=True):
         self.every = every_percent
         self.stream = stream if stream is not None else sys.stderr
-        self.tty = hasattr(self.stream, "isatty") and self.stream.isatty()
+        self.tty = terminal and hasattr(self.stream, "isatty") and self.stream.isatty()
         self.next_percent = every_percent
         self._last_tty = 0.0
 
@@ -316,6 +316,8 @@ class Simulation:
         self.wall_start = _time.perf_counter()
         self.status = "running"
         try:
+            if m.sorts == 0:
+                m.sort()  # the cell list that probes and gauges read
             if m.steps == 0:
                 self._fire()
             while m.time < self.stop_time - 1e-12:

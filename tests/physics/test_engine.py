@@ -87,7 +87,7 @@ def test_outputs_land_exactly_on_their_times(load_case, tmp_path):
 
 @pytest.mark.parametrize("extras", [(0.0, 0.0), (0.5, 0.1)])
 def test_fast_pair_kernel_equals_reference_loop(load_case, extras):
-    """The vectorised per-cell kernel computes the same rates as the plain gather loop
+    """The neighbour-list kernel computes the same rates as the plain gather loop
     (to round-off), in a dam break where fluid, walls and free surface all meet."""
     from sphtank.kernels.rates import pair_rates_reference
 

@@ -222,43 +222,88 @@ def step_limits(ax, ay, vx, vy, cs, mu_max, kind, gx, gy):
 
 
 # ----------------------------------------------------------------------------- fast kernel
-# Candidate buffer rows (one buffer per chunk of cells, preallocated by the model)
-C_X, C_Y, C_VX, C_VY, C_RHO, C_PR, C_CS, C_M, C_FLUID, C_MOVE = range(10)
-N_CBUF = 10
-PAD = 8  # candidate lists are padded to a multiple of this, for SIMD
-FAR = 1.0e3  # position of padding candidates relative to the cell, m (outside every support)
-
+LIST_PAD = 8  # neighbour lists are padded (with the particle itself) to a multiple of this
 FASTMATH = {"nnan", "ninf", "nsz", "arcp", "contract", "reassoc"}
 
 
+@njit(cache=True, parallel=True)
+def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count, n_moving):
+    """Neighbour lists within the reach 2h + skin (Verlet lists), rebuilt at every sort.
+
+    nbr[i, :count[i]] are the neighbours j != i in cell-sorted order; the list is padded
+    with i itself up to a multiple of LIST_PAD (the self pair contributes exactly zero).
+    n_moving[i] counts the fluid and body neighbours (0: a boundary particle to skip).
+    Returns the longest list; if it exceeds nbr.shape[1] the caller enlarges nbr and
+    calls again."""
+    n = x.shape[0]
+    ncx = k.ncx
+    span = k.span
+    maxnb = nbr.shape[1]
+    longest = 0
+    for i in prange(n):
+        c = cell_of[i]
+        ciy = c // ncx
+        cix = c - ciy * ncx
+        xi = x[i]
+        yi = y[i]
+        cnt = 0
+        mov = 0
+        for iy in range(max(ciy - span, 0), min(ciy + span, k.ncy - 1) + 1):
+            row = iy * ncx
+            for j in range(cell_start[row + max(cix - span, 0)],
+                           cell_start[row + min(cix + span, ncx - 1) + 1]):
+                dx = xi - x[j]
+                dy = yi - y[j]
+                if dx * dx + dy * dy < reach2 and j != i:
+                    if cnt < maxnb:
+                        nbr[i, cnt] = j
+                    cnt += 1
+                    if kind[j] == FLUID or kind[j] >= BODY:
+                        mov += 1
+        count[i] = cnt
+        n_moving[i] = mov
+        if cnt <= maxnb:
+            for q in range(cnt, min(((cnt + LIST_PAD - 1) // LIST_PAD) * LIST_PAD, maxnb)):
+                nbr[i, q] = i
+        longest = max(longest, cnt)
+    return longest
+
+
 @njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
-def _fluid_sums(xi, yi, vxi, vyi, rhoi, pri, csi, b, nb, k):
-    """Continuity, momentum and a bound on |mu|max of one fluid or body particle over a
-    padded candidate buffer, branch-free so that it vectorises (3.1-3.5).  The particle
-    itself is among the candidates and contributes exactly zero (r = 0, v_ii = 0).
+def _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, nb, k):
+    """Continuity, momentum and a bound on |mu|max of a fluid or body particle over its
+    padded neighbour list, branch-free so that it vectorises (3.1-3.5).
 
     A max-reduction does not vectorise, so |mu|max (7.10) is bounded by the 8-norm
     (sum_j mu^8)^(1/8) over the neighbours: never below the max and at most
     N^(1/8) = 1.5 times it for N = 30 neighbours (a slightly shorter, safe dt)."""
+    xi = x[i]
+    yi = y[i]
+    vxi = vx[i]
+    vyi = vy[i]
+    rhoi = rho[i]
+    pri = pr[i]
+    csi = cs[i]
     d_rho = 0.0
     a_x = 0.0
     a_y = 0.0
     mum = 0.0
-    for j in range(nb):
-        dx = xi - b[C_X, j]
-        dy = yi - b[C_Y, j]
+    for jj in range(nb):
+        j = nbr[i, jj]
+        dx = xi - x[j]
+        dy = yi - y[j]
         r2 = dx * dx + dy * dy
         q = np.sqrt(r2) * k.inv_h
         t = max(1.0 - 0.5 * q, 0.0)
         fw = k.fc * t * t * t
-        dvx = vxi - b[C_VX, j]
-        dvy = vyi - b[C_VY, j]
+        dvx = vxi - vx[j]
+        dvy = vyi - vy[j]
         vdotr = dvx * dx + dvy * dy
-        mj = b[C_M, j]
+        mj = mass[j]
         d_rho += mj * fw * vdotr
         mu = k.h * vdotr / (r2 + k.eta2)
-        visc = k.alpha * (csi + b[C_CS, j]) * min(mu, 0.0) / (rhoi + b[C_RHO, j])
-        coef = mj * (pri + b[C_PR, j] - visc) * fw
+        visc = k.alpha * (csi + cs[j]) * min(mu, 0.0) / (rhoi + rho[j])
+        coef = mj * (pri + pr[j] - visc) * fw
         a_x -= coef * dx
         a_y -= coef * dy
         inside = 1.0 if r2 < k.four_h2 else 0.0
@@ -269,138 +314,70 @@ def _fluid_sums(xi, yi, vxi, vyi, rhoi, pri, csi, b, nb, k):
 
 
 @njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
-def _fluid_extras(xi, yi, vxi, vyi, rhoi, b, nb, k):
-    """XSPH drift (3.6) and delta-SPH density diffusion over fluid candidates."""
+def _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, k):
+    """XSPH drift (3.6) and delta-SPH density diffusion over the fluid neighbours."""
+    xi = x[i]
+    yi = y[i]
+    vxi = vx[i]
+    vyi = vy[i]
+    rhoi = rho[i]
     s_x = 0.0
     s_y = 0.0
     dd = 0.0
-    for j in range(nb):
-        dx = xi - b[C_X, j]
-        dy = yi - b[C_Y, j]
+    for jj in range(nb):
+        j = nbr[i, jj]
+        dx = xi - x[j]
+        dy = yi - y[j]
         r2 = dx * dx + dy * dy
         q = np.sqrt(r2) * k.inv_h
         t = max(1.0 - 0.5 * q, 0.0)
-        fl = b[C_FLUID, j]
-        mj = b[C_M, j]
-        rhoj = b[C_RHO, j]
+        fl = 1.0 if kind[j] == FLUID else 0.0
+        mj = mass[j]
+        rhoj = rho[j]
         wv = k.ad * t * t * t * t * (2.0 * q + 1.0) * 2.0 * mj / (rhoi + rhoj) * fl
-        s_x -= wv * (vxi - b[C_VX, j])
-        s_y -= wv * (vyi - b[C_VY, j])
+        s_x -= wv * (vxi - vx[j])
+        s_y -= wv * (vyi - vy[j])
         fw = k.fc * t * t * t
         dd -= (rhoj - rhoi - k.hydro_c * dy) * fw * r2 / (r2 + k.eta2) * mj / rhoj * fl
     return k.xsph * s_x, k.xsph * s_y, k.ddt_c * dd
 
 
 @njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
-def pair_rates(x, y, vx, vy, rho, mass, pr, cs, kind, cell_start, cell_fluid, chunk_cells, buf, k,
+def pair_rates(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, n_moving, k,
                ax, ay, drho, xsx, xsy, mu_max, bsum):
-    """The rates of pair_rates_reference (same equations, same outputs), computed cell by
-    cell: the particles of a cell's (2 span + 1)^2 block that can reach the cell are
-    copied, relative to the cell centre, into a contiguous buffer padded to a multiple
-    of PAD, and every particle of the cell runs one branch-free loop over it.  Chunks of
-    cells (about equal particle counts) run in parallel, each with its own buffer; a
-    particle's sums depend only on its cell's buffer, so the result does not depend on
-    the thread count."""
-    ncx = k.ncx
-    span = k.span
-    s = 1.0 / k.inv_s
-    four_h2 = k.four_h2
+    """The rates of pair_rates_reference (same equations, same outputs) over neighbour
+    lists: one branch-free, vectorised loop per fluid or body particle.  Each particle's
+    sums run over its own list in a fixed order, so the result does not depend on the
+    thread count.  Boundary particles without fluid or body neighbours are skipped."""
     extras = k.xsph > 0.0 or k.ddt > 0.0
-    for ch in prange(chunk_cells.shape[0] - 1):
-        b = buf[ch]
-        for c in range(chunk_cells[ch], chunk_cells[ch + 1]):
-            i0 = cell_start[c]
-            i1 = cell_start[c + 1]
-            if i0 == i1:
-                continue
-            ciy = c // ncx
-            cix = c - ciy * ncx
-            ylo = max(ciy - span, 0)
-            yhi = min(ciy + span, k.ncy - 1)
-            xlo = max(cix - span, 0)
-            xhi = min(cix + span, ncx - 1)
-            nfl = 0
-            for iy in range(ylo, yhi + 1):
-                for ix in range(xlo, xhi + 1):
-                    nfl += cell_fluid[iy * ncx + ix]
-            if nfl == 0:
-                skip = True
-                for i in range(i0, i1):
-                    if kind[i] >= BODY:
-                        skip = False
-                if skip:  # walls far from water: nothing to compute
-                    for i in range(i0, i1):
-                        ax[i] = 0.0
-                        ay[i] = 0.0
-                        drho[i] = 0.0
-                        xsx[i] = 0.0
-                        xsy[i] = 0.0
-                        mu_max[i] = 0.0
-                        for r in range(N_BSUM):
-                            bsum[r, i] = 0.0
-                    continue
-            xc = k.x0 + (cix + 0.5) * s
-            yc = k.y0 + (ciy + 0.5) * s
-            # half-size of the box that holds the cell's particles (they move < skin/2)
-            half = 0.5 * s + 0.5 * k.skin
-            nb = 0
-            for iy in range(ylo, yhi + 1):
-                row = iy * ncx
-                for j in range(cell_start[row + xlo], cell_start[row + xhi + 1]):
-                    rx = x[j] - xc
-                    ry = y[j] - yc
-                    ox = max(abs(rx) - half, 0.0)
-                    oy = max(abs(ry) - half, 0.0)
-                    if ox * ox + oy * oy >= four_h2:
-                        continue
-                    b[C_X, nb] = rx
-                    b[C_Y, nb] = ry
-                    b[C_VX, nb] = vx[j]
-                    b[C_VY, nb] = vy[j]
-                    b[C_RHO, nb] = rho[j]
-                    b[C_PR, nb] = pr[j]
-                    b[C_CS, nb] = cs[j]
-                    b[C_M, nb] = mass[j]
-                    kj = kind[j]
-                    b[C_FLUID, nb] = 1.0 if kj == FLUID else 0.0
-                    b[C_MOVE, nb] = 1.0 if (kj == FLUID or kj >= BODY) else 0.0
-                    nb += 1
-            nbp = ((nb + PAD - 1) // PAD) * PAD
-            for j in range(nb, nbp):
-                b[C_X, j] = FAR
-                b[C_Y, j] = FAR
-                for r in range(C_VX, N_CBUF):
-                    b[r, j] = 0.0
-                b[C_RHO, j] = 1.0
-            for i in range(i0, i1):
-                xi = x[i] - xc
-                yi = y[i] - yc
-                ki = kind[i]
-                if ki == FLUID or ki >= BODY:
-                    d_rho, a_x, a_y, mum = _fluid_sums(xi, yi, vx[i], vy[i], rho[i], pr[i], cs[i],
-                                                       b, nbp, k)
-                    s_x = 0.0
-                    s_y = 0.0
-                    if extras and ki == FLUID:
-                        s_x, s_y, dd = _fluid_extras(xi, yi, vx[i], vy[i], rho[i], b, nbp, k)
-                        d_rho += dd
-                    ax[i] = a_x
-                    ay[i] = a_y
-                    drho[i] = d_rho
-                    xsx[i] = s_x
-                    xsy[i] = s_y
-                    mu_max[i] = mum
-                    for r in range(N_BSUM):
-                        bsum[r, i] = 0.0
-                else:
-                    _boundary_sums(i, xi, yi, yc, vx[i], vy[i], b, nb, k, ax, ay, drho, xsx, xsy,
-                                   mu_max, bsum)
+    for i in prange(x.shape[0]):
+        ki = kind[i]
+        nb = ((count[i] + LIST_PAD - 1) // LIST_PAD) * LIST_PAD
+        if ki == FLUID or ki >= BODY:
+            d_rho, a_x, a_y, mum = _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, nb, k)
+            s_x = 0.0
+            s_y = 0.0
+            if extras and ki == FLUID:
+                s_x, s_y, dd = _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, k)
+                d_rho += dd
+            ax[i] = a_x
+            ay[i] = a_y
+            drho[i] = d_rho
+            xsx[i] = s_x
+            xsy[i] = s_y
+            mu_max[i] = mum
+            for r in range(N_BSUM):
+                bsum[r, i] = 0.0
+        else:
+            _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, count[i], n_moving[i], k,
+                           ax, ay, drho, xsx, xsy, mu_max, bsum)
 
 
 @njit(cache=True, inline="always")
-def _boundary_sums(i, xi, yi, yc, vxi, vyi, b, nb, k, ax, ay, drho, xsx, xsy, mu_max, bsum):
-    """A boundary particle: continuity from fluid and body candidates, and the sums over
-    fluid candidates that the density correction uses (method.md 4, 5)."""
+def _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, cnt, n_mov, k,
+                   ax, ay, drho, xsx, xsy, mu_max, bsum):
+    """A boundary particle: continuity from fluid and body neighbours, and the sums over
+    fluid neighbours that the density correction uses (method.md 4, 5)."""
     d_rho = 0.0
     b_n = 0.0
     b_rho = 0.0
@@ -408,29 +385,34 @@ def _boundary_sums(i, xi, yi, yc, vxi, vyi, b, nb, k, ax, ay, drho, xsx, xsy, mu
     b_vw = 0.0
     b_mw = 0.0
     b_pw = 0.0
-    for j in range(nb):
-        if b[C_MOVE, j] == 0.0:
-            continue
-        dx = xi - b[C_X, j]
-        dy = yi - b[C_Y, j]
-        r2 = dx * dx + dy * dy
-        if r2 >= k.four_h2:
-            continue
-        q = np.sqrt(r2) * k.inv_h
-        t = 1.0 - 0.5 * q
-        fw = k.fc * t * t * t
-        mj = b[C_M, j]
-        d_rho += mj * fw * ((vxi - b[C_VX, j]) * dx + (vyi - b[C_VY, j]) * dy)
-        if b[C_FLUID, j] == 1.0:
-            rhoj = b[C_RHO, j]
-            wij = k.ad * t * t * t * t * (2.0 * q + 1.0)
-            vw = wij * mj / rhoj
-            b_n += 1.0
-            b_rho += rhoj
-            b_y += b[C_Y, j] + yc
-            b_vw += vw
-            b_mw += wij * mj
-            b_pw += (b[C_PR, j] * rhoj * rhoj + rhoj * (k.gx * dx + k.gy * dy)) * vw
+    if n_mov > 0:
+        xi = x[i]
+        yi = y[i]
+        for jj in range(cnt):
+            j = nbr[i, jj]
+            kj = kind[j]
+            if kj != FLUID and kj < BODY:
+                continue
+            dx = xi - x[j]
+            dy = yi - y[j]
+            r2 = dx * dx + dy * dy
+            if r2 >= k.four_h2:
+                continue
+            q = np.sqrt(r2) * k.inv_h
+            t = 1.0 - 0.5 * q
+            fw = k.fc * t * t * t
+            mj = mass[j]
+            d_rho += mj * fw * ((vx[i] - vx[j]) * dx + (vy[i] - vy[j]) * dy)
+            if kj == FLUID:
+                rhoj = rho[j]
+                wij = k.ad * t * t * t * t * (2.0 * q + 1.0)
+                vw = wij * mj / rhoj
+                b_n += 1.0
+                b_rho += rhoj
+                b_y += y[j]
+                b_vw += vw
+                b_mw += wij * mj
+                b_pw += (pr[j] * rhoj * rhoj + rhoj * (k.gx * dx + k.gy * dy)) * vw
     ax[i] = 0.0
     ay[i] = 0.0
     drho[i] = d_rho
@@ -443,34 +425,3 @@ def _boundary_sums(i, xi, yi, yc, vxi, vyi, b, nb, k, ax, ay, drho, xsx, xsy, mu
     bsum[B_VW, i] = b_vw
     bsum[B_MW, i] = b_mw
     bsum[B_PW, i] = b_pw
-
-
-@njit(cache=True)
-def chunk_cells_by_particles(cell_start, nchunks, out):
-    """Split the cells into nchunks runs of about equal particle counts: out[k] is the
-    first cell of chunk k, out[nchunks] = number of cells."""
-    ncell = cell_start.shape[0] - 1
-    n = cell_start[ncell]
-    c = 0
-    out[0] = 0
-    for ch in range(1, nchunks):
-        target = (n * ch) // nchunks
-        while c < ncell and cell_start[c] < target:
-            c += 1
-        out[ch] = c
-    out[nchunks] = ncell
-
-
-@njit(cache=True)
-def block_max(cell_start, ncx, ncy, span):
-    """Largest number of particles in any (2 span + 1)^2 block of cells (buffer size)."""
-    best = 0
-    for iy in range(ncy):
-        for ix in range(ncx):
-            tot = 0
-            for jy in range(max(iy - span, 0), min(iy + span, ncy - 1) + 1):
-                row = jy * ncx
-                tot += cell_start[row + min(ix + span, ncx - 1) + 1] - cell_start[row + max(ix - span, 0)]
-            if tot > best:
-                best = tot
-    return best

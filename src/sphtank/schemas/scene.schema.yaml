@@ -88,6 +88,29 @@ properties:
       snapshot_every: {type: number, exclusiveMinimum: 0, description: "interval of particle snapshots, s (adds to snapshot_times)"}
       progress_every: {type: number, exclusiveMinimum: 0, maximum: 50, default: 5,
                        description: "log a progress line every this many percent"}
+  wavemaker:
+    type: object
+    additionalProperties: false
+    required: [x, wave_height, wave_period]
+    description: a piston paddle of two layers of moving boundary particles (method.md 8.1-8.6)
+    properties:
+      type: {enum: [piston], default: piston, description: "paddle type (flap and file-driven: not yet)"}
+      x: {type: number, exclusiveMinimum: 0, description: "rest position of the paddle face, m; the water starts here"}
+      wave_height: {type: number, exclusiveMinimum: 0, description: "target wave height H, m"}
+      wave_period: {type: number, exclusiveMinimum: 0, description: "wave period T, s"}
+      stroke: {type: number, exclusiveMinimum: 0, description: "paddle stroke S0 (peak to peak), m; default Biesel's H / m1 (8.2)"}
+      second_order: {type: boolean, default: true, description: "add Madsen's second-order term (8.4)"}
+      ramp_periods: {type: number, minimum: 0, default: 2.0, description: "smoothstep ramp length in periods (8.6)"}
+      phase: {type: number, default: 0.0, description: "paddle phase delta, rad"}
+  damping:
+    type: object
+    additionalProperties: false
+    required: [x_start, length]
+    description: damping (sponge) zone at the downstream end (method.md 8.12)
+    properties:
+      x_start: {type: number, exclusiveMinimum: 0, description: "start of the zone, m"}
+      length: {type: number, exclusiveMinimum: 0, description: "length L over which the damping rises to full, m"}
+      strength: {type: number, exclusiveMinimum: 0, default: 10.0, description: "beta_max, 1/s"}
   probes:
     type: array
     default: []
