@@ -47,10 +47,10 @@ def measure(scene, steps, threads):
     counts = np.zeros(model.p.n, dtype=np.int64)
     count_pairs(model.p.x, model.p.y, model.cell_of, model.cell_start, model.k, counts)
     pairs = int(counts.sum())
-    # the rate evaluation alone, best of 5
+    # the rate evaluation alone, best of 20
     p = model.p
     best = np.inf
-    for _ in range(5):
+    for _ in range(20):
         t1 = time.perf_counter()
         model.evaluate()
         best = min(best, time.perf_counter() - t1)
