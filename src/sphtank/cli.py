@@ -97,6 +97,19 @@ def cmd_run(args):
     return 0
 
 
+def cmd_calibrate(args):
+    from .calibration import calibrate
+
+    scene = _load(args)
+    _set_threads(args.threads)
+    res = calibrate(scene, args.at, tolerance=args.tolerance, max_runs=args.max_runs, out_dir=args.out)
+    print(f"{scene.name}: stroke {res['stroke_m']:.5f} m (Biesel {res['biesel_stroke_m']:.5f} m) gives "
+          f"H = {res['height_achieved_m']:.5f} m at x = {args.at} m (target {res['wave_height_target_m']} m) "
+          f"after {len(res['runs'])} run(s); empty-tank K_R = {res['reflection_coefficient']:.3f}; "
+          f"{'converged' if res['converged'] else 'NOT converged'} -> {Path(args.out) / 'calibration.json'}")
+    return 0 if res["converged"] else 4
+
+
 def cmd_inspect(args):
     import xarray as xr
 
@@ -146,6 +159,14 @@ def main(argv=None):
     p = sub.add_parser("check", help="validate a scene; print particle counts, h, c0, dt, wall time")
     scene_args(p)
     p.set_defaults(func=cmd_check)
+
+    p = sub.add_parser("calibrate", help="tune the paddle stroke in the empty tank -> calibration.json")
+    scene_args(p)
+    p.add_argument("--at", type=float, required=True, help="x of the structure, m, where H must match")
+    p.add_argument("--out", required=True, help="output directory (calibration.json, one run.nc per run)")
+    p.add_argument("--tolerance", type=float, default=0.02, help="relative tolerance on H (default 0.02)")
+    p.add_argument("--max-runs", type=int, default=4)
+    p.set_defaults(func=cmd_calibrate)
 
     p = sub.add_parser("inspect", help="summarise a run.nc or fields.nc")
     p.add_argument("file")
