@@ -253,7 +253,9 @@ class Simulation:
         sc = model.scene
         self._guard_args = (sc.fluid.reference_density, sc.numerics.density_bound,
                             model.bounds[0], model.bounds[1], model.bounds[2],
-                            0.5 * sc.numerics.dx, sc.tank.length)
+                            0.5 * sc.numerics.dx, sc.tank.length,
+                            np.zeros(checks.GUARD_CHUNKS, dtype=np.int64),
+                            np.zeros(checks.GUARD_CHUNKS, dtype=np.int64), np.zeros(checks.GUARD_CHUNKS))
 
     def run_attrs(self, status: str) -> dict:
         m = self.model

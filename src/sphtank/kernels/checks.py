@@ -1,6 +1,6 @@
 """Run guards and global diagnostics (serial passes over the particles)."""
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from .rates import FLUID
 
@@ -8,31 +8,54 @@ from .rates import FLUID
 OK, NOT_FINITE, LEFT_DOMAIN, THROUGH_WALL, DENSITY = 0, 1, 2, 3, 4
 
 
-@njit(cache=True)
-def guard(x, y, vx, vy, rho, kind, rho0, bound, x_lo, x_hi, y_lo, wall_tol, length):
-    """First offending particle and what is wrong: (code, index, value).
+GUARD_CHUNKS = 64
+
+
+@njit(cache=True, parallel=True)
+def guard(x, y, vx, vy, rho, kind, rho0, bound, x_lo, x_hi, y_lo, wall_tol, length, codes, where, values):
+    """First offending particle (lowest index) and what is wrong: (code, index, value);
+    chunks of particles are checked in parallel; codes, where, values are scratch arrays
+    of GUARD_CHUNKS entries.
 
     NOT_FINITE: a NaN or inf in position, velocity or density (value: the field 0..4);
     LEFT_DOMAIN: a fluid particle outside the walls' outer extent (value: x);
     THROUGH_WALL: a fluid particle beyond a wall's first boundary layer (value: x or y);
     DENSITY: a fluid particle with |rho/rho0 - 1| > bound (value: rho).
     """
-    for i in range(x.shape[0]):
-        vals = (x[i], y[i], vx[i], vy[i], rho[i])
-        for f in range(5):
-            if not np.isfinite(vals[f]):
-                return NOT_FINITE, i, float(f)
-        if kind[i] != FLUID:
-            continue
-        if x[i] < x_lo or x[i] > x_hi or y[i] < y_lo:
-            return LEFT_DOMAIN, i, x[i]
-        if x[i] < -wall_tol or x[i] > length + wall_tol:
-            return THROUGH_WALL, i, x[i]
-        if y[i] < -wall_tol:
-            return THROUGH_WALL, i, y[i]
-        if abs(rho[i] / rho0 - 1.0) > bound:
-            return DENSITY, i, rho[i]
+    n = x.shape[0]
+    codes[:] = OK
+    for ch in prange(GUARD_CHUNKS):
+        for i in range(ch * n // GUARD_CHUNKS, (ch + 1) * n // GUARD_CHUNKS):
+            code, value = _check_one(i, x, y, vx, vy, rho, kind, rho0, bound, x_lo, x_hi, y_lo,
+                                     wall_tol, length)
+            if code != OK:
+                codes[ch] = code
+                where[ch] = i
+                values[ch] = value
+                break
+    for ch in range(GUARD_CHUNKS):
+        if codes[ch] != OK:
+            return codes[ch], where[ch], values[ch]
     return OK, -1, 0.0
+
+
+@njit(cache=True, inline="always")
+def _check_one(i, x, y, vx, vy, rho, kind, rho0, bound, x_lo, x_hi, y_lo, wall_tol, length):
+    vals = (x[i], y[i], vx[i], vy[i], rho[i])
+    for f in range(5):
+        if not np.isfinite(vals[f]):
+            return NOT_FINITE, float(f)
+    if kind[i] != FLUID:
+        return OK, 0.0
+    if x[i] < x_lo or x[i] > x_hi or y[i] < y_lo:
+        return LEFT_DOMAIN, x[i]
+    if x[i] < -wall_tol or x[i] > length + wall_tol:
+        return THROUGH_WALL, x[i]
+    if y[i] < -wall_tol:
+        return THROUGH_WALL, y[i]
+    if abs(rho[i] / rho0 - 1.0) > bound:
+        return DENSITY, rho[i]
+    return OK, 0.0
 
 
 @njit(cache=True)
