@@ -100,10 +100,12 @@ class Gauge:
 
 @dataclass(frozen=True)
 class Wavemaker:
-    type: str  # piston
+    type: str  # piston | flap
     x: float  # rest position of the paddle face, m
-    wave_height: float  # H, m
-    wave_period: float  # T, s
+    hinge_height: float  # flap hinge above the bed, m
+    motion_file: str | None  # time series of the paddle motion (absolute path)
+    wave_height: float | None  # H, m (target; required without motion_file)
+    wave_period: float | None  # T, s
     stroke: float | None  # S0 override, m
     second_order: bool  # Madsen's term
     ramp_periods: float  # ramp length, periods
@@ -248,6 +250,20 @@ def _check_geometry(doc: dict) -> None:
                             f"(>= {4 * dx!r} at numerics.dx = {dx!r})")
     wm = doc.get("wavemaker")
     if wm is not None:
+        if "motion_file" not in wm:
+            for key in ("wave_height", "wave_period"):
+                if key not in wm:
+                    problems.append(f"wavemaker.{key}: missing; required unless wavemaker.motion_file is given")
+        else:
+            from .wavemaker import read_motion_file
+
+            try:
+                read_motion_file(wm["motion_file"])
+            except ValueError as exc:
+                problems.append(str(exc))
+        if wm.get("type") == "flap" and wm.get("hinge_height", 0.0) >= doc["water"]["depth"]:
+            problems.append(f"wavemaker.hinge_height = {wm['hinge_height']!r}: must be below the still "
+                            f"water level (< water.depth = {doc['water']['depth']!r})")
         if wm["x"] < 3 * dx + 0.5 * wm.get("stroke", 0.0):
             problems.append(f"wavemaker.x = {wm['x']!r}: the paddle needs room behind it; must be >= "
                             f"3 dx + stroke/2 = {3 * dx + 0.5 * wm.get('stroke', 0.0):.4g}")
@@ -300,7 +316,8 @@ def from_dict(doc: dict) -> Scene:
                       progress_every=out["progress_every"]),
         probes=tuple(Probe(**p) for p in d["probes"]),
         gauges=tuple(Gauge(**g) for g in d["gauges"]),
-        wavemaker=Wavemaker(**{"stroke": None, **d["wavemaker"]}) if "wavemaker" in d else None,
+        wavemaker=Wavemaker(**{"stroke": None, "motion_file": None, "wave_height": None,
+                               "wave_period": None, **d["wavemaker"]}) if "wavemaker" in d else None,
         damping=Damping(**d["damping"]) if "damping" in d else None,
         source=d,
     )
@@ -317,6 +334,11 @@ def load(path: str | Path, overrides: dict | None = None) -> Scene:
         raise SceneError(f"scene file {str(path)!r} is not valid YAML: {exc}") from None
     if overrides:
         doc = merge(doc, overrides)
+    wm = doc.get("wavemaker") if isinstance(doc, dict) else None
+    if isinstance(wm, dict) and isinstance(wm.get("motion_file"), str):
+        mf = Path(wm["motion_file"])
+        if not mf.is_absolute():
+            wm["motion_file"] = str((path.parent / mf).resolve())
     return from_dict(doc)
 
 

@@ -17,7 +17,7 @@ from .kernels.boundary import FORMS, correct_boundary_density
 from .kernels.cells import permute_rows, sort_by_cell
 from .kernels.damping import damp_velocities
 from .kernels.eos import update_pressure
-from .kernels.paddle import move_piston
+from .kernels.paddle import move_flap, move_piston
 from .kernels.rates import (LIST_PAD, N_BSUM, Constants, build_neighbour_lists, pair_rates,
                             step_limits)
 from .particles import Particles
@@ -76,9 +76,8 @@ class Model:
         self.form = FORMS[num.boundary_correction.form]
         self.scheme = integrator.make(num)
         wm = scene.wavemaker
-        self.wavemaker = None if wm is None else wavemaker.Piston.for_wave(
-            wm.wave_height, wm.wave_period, scene.water.depth, fl.gravity, ramp_periods=wm.ramp_periods,
-            second_order=wm.second_order, stroke=wm.stroke, phase=wm.phase)
+        self.wavemaker = None if wm is None else wavemaker.make(wm, scene.water.depth, fl.gravity)
+        self._flap = wm is not None and wm.type == "flap"
         self.time = 0.0
         self.steps = 0
         self.sorts = 0
@@ -139,8 +138,13 @@ class Model:
     def move_boundaries(self, t):
         """Prescribed boundary kinematics at time t: the paddle, if the scene has one."""
         if self.wavemaker is not None:
-            disp, vel = self.wavemaker.motion(t)
-            move_piston(self.p.x, self.p.vx, self.p.x_ref, self.p.kind, disp, vel)
+            value, rate = self.wavemaker.motion(t)
+            p = self.p
+            if self._flap:
+                move_flap(p.x, p.y, p.vx, p.vy, p.x_ref, p.y_ref, p.kind, self.scene.wavemaker.x,
+                          self.scene.wavemaker.hinge_height, value, rate)
+            else:
+                move_piston(p.x, p.vx, p.x_ref, p.kind, value, rate)
 
     # ------------------------------------------------------------------ a step
     def prepare(self) -> float:

@@ -1,14 +1,18 @@
-"""Piston wavemaker kinematics: Biesel first order, Madsen's second-order term and a
-smoothstep ramp (method.md 8.1-8.6).  The paddle is two layers of moving boundary
-particles; this module only gives their displacement X(t) and velocity U(t).
+"""Wavemaker kinematics (method.md 8.1-8.6).  The paddle is two layers of moving
+boundary particles; this module gives its motion: the piston's displacement X(t) (m)
+and velocity U(t), or the flap's angle theta(t) (rad, positive when the top moves
+towards +x) and angular velocity, from theory (Biesel first order, Madsen's second
+order for the piston, smoothstep ramp) or from a laboratory time series.
 
-Not yet here (issue "Numerical wave tank"): active absorption (8.7-8.11), the flap, a
-paddle driven from a time-series file, and calibration of the stroke.
+Not yet here (issue "Numerical wave tank"): active absorption (8.7-8.11).
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
 
 from .theory import linear_waves
 
@@ -53,3 +57,96 @@ class Piston:
         x0 = 0.5 * self.stroke * math.sin(arg) + self.a2 * math.sin(2.0 * arg)
         u0 = 0.5 * self.stroke * self.omega * math.cos(arg) + 2.0 * self.omega * self.a2 * math.cos(2.0 * arg)
         return f * x0, f * u0 + df * x0
+
+
+@dataclass(frozen=True)
+class Flap:
+    """theta(t) = f(t) theta0 sin(w t + delta), tan theta0 = (S/2) / (d - b): a flap hinged
+    at height b above the bed whose stroke at the SWL is S (first-order flap theory,
+    theory.linear_waves.flap_height_to_stroke)."""
+
+    stroke: float  # S at the still water level, peak to peak, m
+    hinge_height: float  # b, m
+    depth: float  # d, m
+    omega: float
+    phase: float
+    ramp_time: float
+
+    @classmethod
+    def for_wave(cls, wave_height, wave_period, depth, g, hinge_height=0.0, ramp_periods=2.0,
+                 stroke=None, phase=0.0):
+        s = (linear_waves.flap_stroke(wave_height, wave_period, depth, hinge_height, g)
+             if stroke is None else stroke)
+        return cls(stroke=float(s), hinge_height=hinge_height, depth=depth,
+                   omega=2.0 * math.pi / wave_period, phase=phase, ramp_time=ramp_periods * wave_period)
+
+    @property
+    def amplitude(self):
+        """theta0, rad."""
+        return math.atan(0.5 * self.stroke / (self.depth - self.hinge_height))
+
+    def motion(self, t):
+        """Angle theta (rad) and angular velocity (rad/s) at time t (s)."""
+        f, df = smoothstep(t, self.ramp_time)
+        arg = self.omega * t + self.phase
+        a = self.amplitude
+        return f * a * math.sin(arg), f * a * self.omega * math.cos(arg) + df * a * math.sin(arg)
+
+
+class FromFile:
+    """A paddle motion logged by a laboratory: columns time (s) and displacement (m, piston)
+    or angle (rad, flap), whitespace- or comma-separated, '#' comments.  Interpolated by a
+    cubic spline (its derivative is the paddle velocity); before the first sample the
+    paddle rests at the first value, after the last at the last value."""
+
+    def __init__(self, path):
+        from scipy.interpolate import CubicSpline
+
+        data = read_motion_file(path)
+        self.t0, self.t1 = data[0, 0], data[-1, 0]
+        self.first, self.last = data[0, 1], data[-1, 1]
+        self.spline = CubicSpline(data[:, 0], data[:, 1])
+        self.rate = self.spline.derivative()
+
+    def motion(self, t):
+        if t <= self.t0:
+            return float(self.first), 0.0
+        if t >= self.t1:
+            return float(self.last), 0.0
+        return float(self.spline(t)), float(self.rate(t))
+
+
+def read_motion_file(path):
+    """Read and check a paddle time series; raises ValueError naming what is wrong."""
+    path = Path(path)
+    if not path.exists():
+        raise ValueError(f"wavemaker.motion_file = {str(path)!r}: file does not exist")
+    text = path.read_text().replace(",", " ")
+    rows = [line.split("#", 1)[0].split() for line in text.splitlines()]
+    rows = [r for r in rows if r]
+    try:
+        data = np.array([[float(v) for v in r[:2]] for r in rows])
+    except ValueError:
+        raise ValueError(f"wavemaker.motion_file = {str(path)!r}: every line must hold two numbers "
+                         "(time in s, displacement in m or angle in rad)") from None
+    if data.ndim != 2 or data.shape[0] < 4 or data.shape[1] != 2:
+        raise ValueError(f"wavemaker.motion_file = {str(path)!r}: needs at least 4 rows of (time, value)")
+    if not np.all(np.isfinite(data)):
+        bad = int(np.flatnonzero(~np.all(np.isfinite(data), axis=1))[0])
+        raise ValueError(f"wavemaker.motion_file = {str(path)!r}: row {bad + 1} holds NaN or inf")
+    if np.any(np.diff(data[:, 0]) <= 0):
+        bad = int(np.flatnonzero(np.diff(data[:, 0]) <= 0)[0])
+        raise ValueError(f"wavemaker.motion_file = {str(path)!r}: times must increase; row {bad + 2} "
+                         f"(t = {data[bad + 1, 0]}) does not follow row {bad + 1} (t = {data[bad, 0]})")
+    return data
+
+
+def make(wm, depth, g):
+    """The motion of a scene's wavemaker section (config.Wavemaker)."""
+    if wm.motion_file is not None:
+        return FromFile(wm.motion_file)
+    if wm.type == "flap":
+        return Flap.for_wave(wm.wave_height, wm.wave_period, depth, g, hinge_height=wm.hinge_height,
+                             ramp_periods=wm.ramp_periods, stroke=wm.stroke, phase=wm.phase)
+    return Piston.for_wave(wm.wave_height, wm.wave_period, depth, g, ramp_periods=wm.ramp_periods,
+                           second_order=wm.second_order, stroke=wm.stroke, phase=wm.phase)

@@ -1,53 +1,104 @@
-"""Piston wave tank at dx = 0.02 m: the generated wave against linear theory (method.md 8)."""
+"""Wave tanks at dx = 0.02 m: the generated wave against linear theory (method.md 8).
+
+Generation is compared with theory at the paddle: the first-harmonic heights at two
+gauges (1 m and 2 m from the origin, each fitted over its own steady periods) give the
+decay rate of the wave along the tank (artificial viscosity), and the height is
+extrapolated back to the paddle face.  Measured at dx = 0.02 m, alpha = 0.01: the wave
+loses about 4 % per metre.
+"""
 import numpy as np
 import pytest
 import xarray as xr
 
-from sphtank import simulation
+from sphtank import config, simulation
 from sphtank.analysis.harmonics import harmonic
 from sphtank.theory import linear_waves
 
 T, H, D = 1.0, 0.046, 0.6
+DURATION = 9.0
 
 
-@pytest.fixture(scope="module")
-def wave_tank(tmp_path_factory):
-    from sphtank import config
+def _run(tmp_path_factory, name, **over):
     from conftest import CASES
 
-    scene = config.load(CASES / "wave_tank.yaml", {"run": {"duration": 6.0},
-                                                   "output": {"snapshot_times": [6.0]}})
-    out = tmp_path_factory.mktemp("wave_tank")
+    base = {"run": {"duration": DURATION}, "output": {"snapshot_times": [DURATION]}}
+    scene = config.load(CASES / "wave_tank.yaml", config.merge(base, over))
+    out = tmp_path_factory.mktemp(name)
     simulation.from_scene(scene, out).run()
     return (scene, xr.open_dataset(out / "run.nc", engine="netcdf4"),
             xr.open_dataset(out / "fields.nc", engine="netcdf4"))
 
 
-def _fit(run, gauge, window=(3.0, 6.0)):
-    return harmonic(run.time.values, run.elevation.sel(gauge=gauge).values, T, window=window,
-                    n_harmonics=2)
+@pytest.fixture(scope="module")
+def piston(tmp_path_factory):
+    return _run(tmp_path_factory, "piston")
 
 
-def test_wave_height_near_paddle_is_biesels_within_10pct(wave_tank):
-    # x = 1.0 m is half a wavelength from the paddle; measured H1 = 0.0434 m (-6 %):
-    # the artificial viscosity (alpha = 0.01) at 2.3 particles per wave height
-    _, run, _ = wave_tank
-    h1 = 2.0 * _fit(run, "x1.0").amplitude[0]
-    assert abs(h1 / H - 1.0) < 0.10
+@pytest.fixture(scope="module")
+def flap(tmp_path_factory):
+    return _run(tmp_path_factory, "flap", wavemaker={"type": "flap", "hinge_height": 0.0})
 
 
-def test_wavelength_from_gauge_phases_within_3pct_of_linear_theory(wave_tank):
-    _, run, _ = wave_tank
-    dphi = (_fit(run, "x2.0").phase[0] - _fit(run, "x1.0").phase[0]) % (2.0 * np.pi)
-    wavelength = 2.0 * np.pi * 1.0 / dphi  # gauges 1.0 m apart, less than one wavelength
+@pytest.fixture(scope="module")
+def from_file(tmp_path_factory):
+    """The Biesel piston motion (first order, with its ramp) written as a laboratory log."""
+    from sphtank.wavemaker import Piston
+
+    motion = Piston.for_wave(H, T, D, 9.81, ramp_periods=2.0, second_order=False)
+    t = np.arange(0.0, DURATION + 0.5, 0.01)
+    path = tmp_path_factory.mktemp("log") / "paddle.txt"
+    np.savetxt(path, np.c_[t, [motion.motion(s)[0] for s in t]], header="time_s displacement_m")
+    return _run(tmp_path_factory, "file", wavemaker={"motion_file": str(path), "second_order": False})
+
+
+def _fit(scene, run, gauge):
+    x = float(run.gauge_x.sel(gauge=gauge))
+    t0 = 2.0 * T + (x - scene.wavemaker.x) / linear_waves.group_speed(T, D) + 2.0 * T
+    return harmonic(run.time.values, run.elevation.sel(gauge=gauge).values, T, window=(t0, DURATION))
+
+
+def _height_at_paddle(scene, run):
+    h1 = 2.0 * _fit(scene, run, "x1.0").amplitude[0]
+    h2 = 2.0 * _fit(scene, run, "x2.0").amplitude[0]
+    decay = np.log(h1 / h2) / 1.0  # per metre, gauges 1 m apart
+    return h1 * np.exp(decay * (1.0 - scene.wavemaker.x)), decay
+
+
+@pytest.mark.parametrize("tank", ["piston", "flap", "from_file"])
+def test_generated_height_is_the_theorys_within_5pct(tank, request):
+    scene, run, _ = request.getfixturevalue(tank)
+    h0, decay = _height_at_paddle(scene, run)
+    assert 0.0 < decay < 0.1  # the wave decays along the tank, by less than 10 % a metre
+    assert abs(h0 / H - 1.0) < 0.05
+
+
+def test_wavelength_from_gauge_phases_within_3pct_of_linear_theory(piston):
+    scene, run, _ = piston
+    dphi = (_fit(scene, run, "x2.0").phase[0] - _fit(scene, run, "x1.0").phase[0]) % (2.0 * np.pi)
+    wavelength = 2.0 * np.pi * 1.0 / dphi  # gauges 1 m apart, less than one wavelength
     assert abs(wavelength / linear_waves.wavelength(T, D) - 1.0) < 0.03
 
 
-def test_no_fluid_behind_the_paddle_and_mass_conserved(wave_tank):
-    scene, run, fields = wave_tank
+@pytest.mark.parametrize("tank", ["piston", "flap"])
+def test_no_fluid_behind_the_paddle_and_mass_conserved(tank, request):
+    scene, run, fields = request.getfixturevalue(tank)
     fluid = fields.kind.values == 0
     x = fields.x.values[-1][fluid]
     stroke = linear_waves.piston_stroke(H, T, D)
     assert x.min() > scene.wavemaker.x - 0.5 * stroke - 0.5 * scene.numerics.dx
     assert np.all(run.fluid_mass.values == run.fluid_mass.values[0])
     assert float(run.max_density_deviation.max()) < 0.02
+
+
+def test_motion_file_errors_name_the_problem(tmp_path):
+    from conftest import CASES
+
+    bad = tmp_path / "bad.txt"
+    bad.write_text("0 0\n0.1 0.001\n0.1 0.002\n0.3 0.003\n")
+    with pytest.raises(config.SceneError, match="times must increase; row 3"):
+        config.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(bad)}})
+    bad.write_text("0 0\n0.1 nan\n0.2 0.002\n0.3 0.003\n")
+    with pytest.raises(config.SceneError, match="row 2 holds NaN"):
+        config.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(bad)}})
+    with pytest.raises(config.SceneError, match="does not exist"):
+        config.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(tmp_path / "none.txt")}})

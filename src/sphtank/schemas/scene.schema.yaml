@@ -91,11 +91,13 @@ properties:
   wavemaker:
     type: object
     additionalProperties: false
-    required: [x, wave_height, wave_period]
-    description: a piston paddle of two layers of moving boundary particles (method.md 8.1-8.6)
+    required: [x]
+    description: a paddle of two layers of moving boundary particles (method.md 8.1-8.6)
     properties:
-      type: {enum: [piston], default: piston, description: "paddle type (flap and file-driven: not yet)"}
+      type: {enum: [piston, flap], default: piston, description: "piston (translating) or flap (hinged)"}
       x: {type: number, exclusiveMinimum: 0, description: "rest position of the paddle face, m; the water starts here"}
+      hinge_height: {type: number, minimum: 0, default: 0.0, description: "flap: hinge height above the bed, m (below it the paddle is a fixed wall)"}
+      motion_file: {type: string, description: "paddle motion from a file: time (s) and displacement (m, piston) or angle (rad, flap) per line; relative to the scene file"}
       wave_height: {type: number, exclusiveMinimum: 0, description: "target wave height H, m"}
       wave_period: {type: number, exclusiveMinimum: 0, description: "wave period T, s"}
       stroke: {type: number, exclusiveMinimum: 0, description: "paddle stroke S0 (peak to peak), m; default Biesel's H / m1 (8.2)"}
