@@ -110,6 +110,8 @@ class Wavemaker:
     second_order: bool  # Madsen's term
     ramp_periods: float  # ramp length, periods
     phase: float  # rad
+    absorption: dict | None = None  # active absorption settings (schema: wavemaker.absorption)
+    periods: float | None = None  # finite wave train: periods before the ramp-down
 
 
 @dataclass(frozen=True)
@@ -134,6 +136,7 @@ class Scene:
     wavemaker: Wavemaker | None = None
     damping: Damping | None = None
     source: dict = field(repr=False, compare=False, default_factory=dict)  # the validated YAML, defaults filled
+    raw: dict = field(repr=False, compare=False, default_factory=dict)  # the document as given
 
     @property
     def c0(self) -> float:
@@ -261,6 +264,12 @@ def _check_geometry(doc: dict) -> None:
                 read_motion_file(wm["motion_file"])
             except ValueError as exc:
                 problems.append(str(exc))
+        ab = wm.get("absorption")
+        if ab is not None:
+            ab.setdefault("gauge_offset", 5 * dx)
+            if wm.get("type", "piston") != "piston" or "motion_file" in wm:
+                problems.append("wavemaker.absorption: only for a piston driven by theory "
+                                "(wavemaker.type = piston, no motion_file)")
         if wm.get("type") == "flap" and wm.get("hinge_height", 0.0) >= doc["water"]["depth"]:
             problems.append(f"wavemaker.hinge_height = {wm['hinge_height']!r}: must be below the still "
                             f"water level (< water.depth = {doc['water']['depth']!r})")
@@ -320,6 +329,7 @@ def from_dict(doc: dict) -> Scene:
                                "wave_period": None, **d["wavemaker"]}) if "wavemaker" in d else None,
         damping=Damping(**d["damping"]) if "damping" in d else None,
         source=d,
+        raw=copy.deepcopy(doc),
     )
 
 
@@ -354,8 +364,9 @@ def merge(base: dict, over: dict) -> dict:
 
 
 def replace(scene: Scene, **overrides) -> Scene:
-    """A new validated Scene with nested overrides applied to its source."""
-    return from_dict(merge(scene.source, overrides))
+    """A new validated Scene with nested overrides applied to the document it was made from
+    (so that derived defaults, such as water.x_max from tank.length, follow the overrides)."""
+    return from_dict(merge(scene.raw, overrides))
 
 
 __all__ = ["Scene", "SceneError", "load", "from_dict", "validate", "replace", "merge", "schema"]

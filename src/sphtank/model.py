@@ -17,6 +17,7 @@ from .kernels.boundary import FORMS, correct_boundary_density
 from .kernels.cells import permute_rows, sort_by_cell
 from .kernels.damping import damp_velocities
 from .kernels.eos import update_pressure
+from .kernels.interpolate import surface_elevation
 from .kernels.paddle import move_flap, move_piston
 from .kernels.rates import (LIST_PAD, N_BSUM, Constants, build_neighbour_lists, pair_rates,
                             step_limits)
@@ -78,6 +79,10 @@ class Model:
         wm = scene.wavemaker
         self.wavemaker = None if wm is None else wavemaker.make(wm, scene.water.depth, fl.gravity)
         self._flap = wm is not None and wm.type == "flap"
+        self._absorbing = isinstance(self.wavemaker, wavemaker.AbsorbingPiston)
+        if self._absorbing:
+            self._gauge_x = np.array([wm.x + self.wavemaker.gauge_offset])
+            self._gauge_eta = np.zeros(1)
         self.time = 0.0
         self.steps = 0
         self.sorts = 0
@@ -153,12 +158,20 @@ class Model:
             self.sort()
         self.evaluate()
         fmax, cmax, mumax, _ = self.add_gravity()
-        return integrator.stable_dt(self.scene.numerics.cfl, self.h, fmax, cmax, mumax)
+        dt = integrator.stable_dt(self.scene.numerics.cfl, self.h, fmax, cmax, mumax)
+        if self._absorbing:
+            p, k = self.p, self.k
+            surface_elevation(self._gauge_x, p.x, p.y, p.rho, p.mass, self.pressure, p.kind,
+                              self.cell_start, k, k.span, self.bounds[3], self._gauge_eta)
+            self.wavemaker.start_step(self.time, dt, self._gauge_eta[0] - self.scene.water.depth)
+        return dt
 
     def advance(self, dt: float):
         """Advance by dt using the rates of prepare()."""
         fmax, _, _, vmax = self.limits
         self.scheme.step(self, dt)
+        if self._absorbing:
+            self.wavemaker.end_step(dt)
         dz = self.scene.damping
         if dz is not None:
             damp_velocities(self.p.x, self.p.vx, self.p.vy, self.p.kind, dz.x_start, dz.length,

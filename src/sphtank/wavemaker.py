@@ -4,7 +4,7 @@ and velocity U(t), or the flap's angle theta(t) (rad, positive when the top move
 towards +x) and angular velocity, from theory (Biesel first order, Madsen's second
 order for the piston, smoothstep ramp) or from a laboratory time series.
 
-Not yet here (issue "Numerical wave tank"): active absorption (8.7-8.11).
+A piston can absorb the waves that come back to it (AbsorbingPiston, method.md 8.7-8.11).
 """
 from __future__ import annotations
 
@@ -27,6 +27,15 @@ def smoothstep(t, ramp_time):
     return tau * tau * (3.0 - 2.0 * tau), 6.0 * tau * (1.0 - tau) / ramp_time
 
 
+def envelope(t, ramp_time, stop_time):
+    """Ramp up over ramp_time (8.6) and, for a finite train, down over ramp_time after stop_time."""
+    f, df = smoothstep(t, ramp_time)
+    if t > stop_time:
+        g, dg = smoothstep(t - stop_time, ramp_time)
+        f, df = f * (1.0 - g), df * (1.0 - g) - f * dg
+    return f, df
+
+
 @dataclass(frozen=True)
 class Piston:
     """X(t) = f(t) [ (S0/2) sin(w t + delta) + a2 sin(2 w t + 2 delta) ]   (8.3-8.4, 8.6)."""
@@ -36,10 +45,11 @@ class Piston:
     omega: float  # rad/s
     phase: float  # delta, rad
     ramp_time: float  # s
+    stop_time: float = math.inf  # s: ramped down over ramp_time from here (a finite wave train)
 
     @classmethod
     def for_wave(cls, wave_height, wave_period, depth, g, ramp_periods=2.0, second_order=True,
-                 stroke=None, phase=0.0):
+                 stroke=None, phase=0.0, periods=None):
         """The paddle that makes a wave of height H (m) and period T (s) in depth d (m);
         `stroke` (m) overrides Biesel's S0 = H / m1 (as a calibration does)."""
         s0 = linear_waves.piston_stroke(wave_height, wave_period, depth, g) if stroke is None else stroke
@@ -48,11 +58,12 @@ class Piston:
             # keep Madsen's term consistent with the stroke actually used
             a2 *= (stroke / linear_waves.piston_stroke(wave_height, wave_period, depth, g)) ** 2
         return cls(stroke=float(s0), a2=float(a2), omega=2.0 * math.pi / wave_period, phase=phase,
-                   ramp_time=ramp_periods * wave_period)
+                   ramp_time=ramp_periods * wave_period,
+                   stop_time=math.inf if periods is None else periods * wave_period)
 
     def motion(self, t):
         """Displacement X (m) and velocity U (m/s) of the paddle at time t (s)."""
-        f, df = smoothstep(t, self.ramp_time)
+        f, df = envelope(t, self.ramp_time, self.stop_time)
         arg = self.omega * t + self.phase
         x0 = 0.5 * self.stroke * math.sin(arg) + self.a2 * math.sin(2.0 * arg)
         u0 = 0.5 * self.stroke * self.omega * math.cos(arg) + 2.0 * self.omega * self.a2 * math.cos(2.0 * arg)
@@ -148,5 +159,71 @@ def make(wm, depth, g):
     if wm.type == "flap":
         return Flap.for_wave(wm.wave_height, wm.wave_period, depth, g, hinge_height=wm.hinge_height,
                              ramp_periods=wm.ramp_periods, stroke=wm.stroke, phase=wm.phase)
-    return Piston.for_wave(wm.wave_height, wm.wave_period, depth, g, ramp_periods=wm.ramp_periods,
-                           second_order=wm.second_order, stroke=wm.stroke, phase=wm.phase)
+    piston = Piston.for_wave(wm.wave_height, wm.wave_period, depth, g, ramp_periods=wm.ramp_periods,
+                             second_order=wm.second_order, stroke=wm.stroke, phase=wm.phase,
+                             periods=wm.periods)
+    ab = wm.absorption
+    if ab is None or not ab.get("enabled", False):
+        return piston
+    return AbsorbingPiston(piston, wm.wave_height, depth, g, gauge_offset=ab["gauge_offset"],
+                           gain=ab["gain"], drift_periods=ab["drift_periods"],
+                           limit_acceleration=ab["limit_acceleration"])
+
+
+class AbsorbingPiston:
+    """A piston with active wave absorption (method.md 8.7-8.11), switched on after the ramp.
+
+    The paddle follows the target motion plus a deviation D(t):
+        X(t) = X_T(t) + D,   U(t) = U_T(t) + u_c + u_d,   dD/dt = u_c + u_d,
+    with the absorbing velocity u_c = -G eta_R (8.8), eta_R = eta_M - eta_T the wave
+    reflected back to the paddle at a gauge just in front of it (8.7), and the drift
+    correction u_d = -D / (C_T T), which pulls the paddle back to its target motion over
+    C_T periods (a proportional form; DualSPHysics's 8.10 adds a power-law displacement
+    once the drift exceeds a fraction of the stroke).  The gain G is omega / m1(kd), exact
+    for a regular wave of the paddle's frequency, or sqrt(g/d), the shallow-water gain of
+    (8.8).  The change of u_c + u_d per step is limited to `limit_acceleration` times the
+    largest theoretical paddle acceleration (8.11).  eta_T is the first-order target
+    elevation at the gauge, (H/2) f(t) cos(omega t + delta - k x_g) with x_g measured
+    from the paddle's rest face.
+    """
+
+    def __init__(self, piston: Piston, wave_height, depth, g, gauge_offset, gain="frequency",
+                 drift_periods=4.0, limit_acceleration=2.0):
+        self.piston = piston
+        k = linear_waves.wavenumber(2.0 * math.pi / piston.omega, depth, g)
+        self.k = float(k)
+        m1 = float(linear_waves.piston_height_to_stroke(k * depth))
+        self.gain = piston.omega / m1 if gain == "frequency" else math.sqrt(g / depth)
+        self.amplitude = 0.5 * m1 * piston.stroke  # first-order wave amplitude of the stroke used, m
+        self.gauge_offset = gauge_offset
+        self.drift_time = drift_periods * 2.0 * math.pi / piston.omega
+        self.max_dudt = limit_acceleration * 0.5 * piston.stroke * piston.omega**2
+        self.deviation = 0.0  # D, m
+        self.correction = 0.0  # u_c + u_d of the current step, m/s
+        self.t_step = 0.0
+        self.last_eta_reflected = 0.0
+
+    def target_elevation(self, t):
+        """eta_T at the absorption gauge (m)."""
+        f, _ = envelope(t, self.piston.ramp_time, self.piston.stop_time)
+        return f * self.amplitude * math.cos(self.piston.omega * t + self.piston.phase
+                                             - self.k * self.gauge_offset)
+
+    def start_step(self, t, dt_guess, eta_measured):
+        """Set the correction velocity for the step from t, given eta_M at the gauge (m)."""
+        uc = 0.0
+        if t >= self.piston.ramp_time and math.isfinite(eta_measured):
+            self.last_eta_reflected = eta_measured - self.target_elevation(t)
+            uc = -self.gain * self.last_eta_reflected
+        ud = -self.deviation / self.drift_time
+        new = uc + ud
+        dmax = self.max_dudt * max(dt_guess, 1e-12)
+        self.correction += min(max(new - self.correction, -dmax), dmax)
+        self.t_step = t
+
+    def end_step(self, dt):
+        self.deviation += dt * self.correction
+
+    def motion(self, t):
+        x, u = self.piston.motion(t)
+        return x + self.deviation + (t - self.t_step) * self.correction, u + self.correction

@@ -102,3 +102,28 @@ def test_motion_file_errors_name_the_problem(tmp_path):
         config.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(bad)}})
     with pytest.raises(config.SceneError, match="does not exist"):
         config.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(tmp_path / "none.txt")}})
+
+
+def test_active_absorption_halves_the_waves_left_in_a_closed_tank(tmp_path):
+    """A 3 m tank closed by a wall, no damping zone: the piston sends three periods and
+    then holds still (fixed) or absorbs what the wall sends back.  Measured at
+    dx = 0.02: the rms elevation at mid-tank over 9-14 s is 0.0092 m with a fixed paddle
+    and 0.0044 m (0.47 of it) with absorption; asserted below 0.6 of it."""
+    import yaml
+    from conftest import CASES
+
+    rms = {}
+    for mode in ("fixed", "absorbing"):
+        over = {"name": f"closed_{mode}", "tank": {"length": 3.0}, "run": {"duration": 14.0},
+                "wavemaker": {"periods": 3, "second_order": False}, "output": {"snapshot_times": []},
+                "gauges": [{"name": "mid", "x": 1.5}]}
+        if mode == "absorbing":
+            over["wavemaker"]["absorption"] = {"enabled": True}
+        doc = config.merge(yaml.safe_load((CASES / "wave_tank.yaml").read_text()), over)
+        del doc["damping"]
+        scene = config.from_dict(doc)
+        simulation.from_scene(scene, tmp_path / mode).run()
+        run = xr.open_dataset(tmp_path / mode / "run.nc", engine="netcdf4")
+        late = run.elevation.sel(gauge="mid").where(run.time >= 9.0, drop=True)
+        rms[mode] = float(np.sqrt((late**2).mean()))
+    assert rms["absorbing"] < 0.6 * rms["fixed"]

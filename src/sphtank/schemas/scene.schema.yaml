@@ -104,6 +104,17 @@ properties:
       second_order: {type: boolean, default: true, description: "add Madsen's second-order term (8.4)"}
       ramp_periods: {type: number, minimum: 0, default: 2.0, description: "smoothstep ramp length in periods (8.6)"}
       phase: {type: number, default: 0.0, description: "paddle phase delta, rad"}
+      periods: {type: number, exclusiveMinimum: 0, description: "piston: generate this many periods, then ramp down (a finite wave train); default: no end"}
+      absorption:
+        type: object
+        additionalProperties: false
+        description: active wave absorption of the piston after the ramp (method.md 8.7-8.11)
+        properties:
+          enabled: {type: boolean, default: true}
+          gauge_offset: {type: number, exclusiveMinimum: 0, description: "distance of the absorption gauge from the paddle's rest face, m (default 5 dx)"}
+          gain: {enum: [frequency, shallow], default: frequency, description: "omega/m1(kd) (exact for the paddle's frequency) or sqrt(g/d) (8.8)"}
+          drift_periods: {type: number, exclusiveMinimum: 0, default: 4.0, description: "drift correction time constant, periods"}
+          limit_acceleration: {type: number, exclusiveMinimum: 0, default: 2.0, description: "limit on the correction's acceleration, times the theoretical maximum (8.11)"}
   damping:
     type: object
     additionalProperties: false
