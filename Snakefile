@@ -8,6 +8,7 @@ validate(config, "workflow/schemas/config.schema.yaml")
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/engine.smk"
+include: "workflow/rules/calibrate.smk"
 
 
 rule all:

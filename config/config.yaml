@@ -14,3 +14,13 @@ profiles:
 
 # engine validation cases (config/cases/<name>.yaml)
 engine_cases: [still_water, dam_break]
+
+# waves calibrated in the empty tank: the stroke that gives H at calibration.x_target
+waves:
+  case2: {period: 1.0, height: 0.046}      # validation case 2 (Peng et al. 2013)
+  study_T0.8: {period: 0.8, height: 0.08}  # parameter study, lf/L = 0.63
+  study_T1.0: {period: 1.0, height: 0.08}  # parameter study, lf/L = 0.41 (and the immersion study)
+  study_T2.0: {period: 2.0, height: 0.08}  # parameter study, lf/L = 0.09
+calibration:
+  base: wave_tank    # empty-tank scene under config/cases/ (piston at 0.2 m)
+  x_target: 2.95     # m: the body's centroid in case 2 (NOTES.md); assumed for the study too

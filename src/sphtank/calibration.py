@@ -93,3 +93,25 @@ def calibrate(scene, x_target, tolerance=0.02, max_runs=4, out_dir=None):
     if not math.isfinite(result["height_achieved_m"]) or not np.isfinite(result["reflection_coefficient"]):
         raise RuntimeError(f"calibration of {scene.name} produced non-finite results: {runs}")
     return result
+
+
+def calibration_scene(base_doc, period, height, x_target, numerics=None, name=None):
+    """The empty tank for a wave (T in s, H in m) from a base scene document: a tank long
+    enough for x_target + one wavelength of water + a damping zone of 1.5 L, a duration
+    that holds six steady periods at x_target, and the profile's numerics."""
+    doc = config.merge(base_doc, {"numerics": numerics or {}})
+    depth = doc["water"]["depth"]
+    L = float(linear_waves.wavelength(period, depth))
+    length = round(max(doc["tank"]["length"], x_target + 2.5 * L), 2)
+    paddle_x = doc["wavemaker"]["x"]
+    t_steady = 2.0 * period * 2 + (x_target - paddle_x) / float(linear_waves.group_speed(period, depth))
+    doc = config.merge(doc, {
+        "name": name or f"waves_T{period:g}_H{height:g}",
+        "tank": {"length": length},
+        "wavemaker": {"wave_period": period, "wave_height": height},
+        "damping": {"x_start": round(length - 1.5 * L, 3), "length": round(1.5 * L, 3)},
+        "run": {"duration": round(t_steady + 6.0 * period, 2)},
+        "output": {"snapshot_times": []},
+        "gauges": [], "probes": []})
+    doc["water"].pop("x_max", None)
+    return config.from_dict(doc)

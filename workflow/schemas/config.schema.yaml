@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: sphtank study configuration (config/config.yaml)
 type: object
 additionalProperties: false
-required: [profile, profiles, engine_cases]
+required: [profile, profiles, engine_cases, waves, calibration]
 properties:
   profile:
     type: string
@@ -16,3 +16,20 @@ properties:
     type: array
     items: {type: string}
     description: scene names under config/cases/ run by the engine checks
+  waves:
+    type: object
+    description: waves to calibrate, name -> {period (s), height (m)}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [period, height]
+      properties:
+        period: {type: number, exclusiveMinimum: 0}
+        height: {type: number, exclusiveMinimum: 0}
+  calibration:
+    type: object
+    additionalProperties: false
+    required: [base, x_target]
+    properties:
+      base: {type: string, description: "empty-tank scene under config/cases/"}
+      x_target: {type: number, exclusiveMinimum: 0, description: "x where H must match, m"}

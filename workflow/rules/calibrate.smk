@@ -1,0 +1,24 @@
+# Wave calibration in the empty tank (NOTES.md, case 2): one JSON per wave of config["waves"].
+
+rule calibrate_waves:
+    input:
+        base=f"config/cases/{config['calibration']['base']}.yaml",
+    output:
+        "results/{profile}/calibration/{wave}.json",
+    params:
+        wave=lambda w: config["waves"][w.wave],
+        x_target=config["calibration"]["x_target"],
+        numerics=lambda w: config["profiles"][w.profile].get("numerics", {}),
+        solver=SOLVER_HASH,
+    log:
+        "results/{profile}/logs/calibrate_waves/{wave}.log",
+    benchmark:
+        "results/{profile}/benchmarks/calibrate_waves/{wave}.tsv"
+    threads: 2
+    script:
+        "../scripts/calibrate_waves.py"
+
+
+rule calibrate:
+    input:
+        expand("results/{profile}/calibration/{wave}.json", profile=PROFILE, wave=list(config["waves"])),
