@@ -122,6 +122,22 @@ class Damping:
 
 
 @dataclass(frozen=True)
+class Body:
+    name: str
+    shape: str  # rectangle
+    center: tuple  # (x, y), m
+    width: float  # m
+    height: float  # m
+    motion: str  # fixed
+
+    @property
+    def bounds(self):
+        """(x_min, x_max, y_min, y_max) of the outline, m."""
+        x, y = self.center
+        return x - 0.5 * self.width, x + 0.5 * self.width, y - 0.5 * self.height, y + 0.5 * self.height
+
+
+@dataclass(frozen=True)
 class Scene:
     name: str
     description: str
@@ -135,6 +151,7 @@ class Scene:
     gauges: tuple[Gauge, ...]
     wavemaker: Wavemaker | None = None
     damping: Damping | None = None
+    bodies: tuple = ()
     source: dict = field(repr=False, compare=False, default_factory=dict)  # the validated YAML, defaults filled
     raw: dict = field(repr=False, compare=False, default_factory=dict)  # the document as given
 
@@ -281,6 +298,31 @@ def _check_geometry(doc: dict) -> None:
     dz = doc.get("damping")
     if dz is not None and dz["x_start"] >= length:
         problems.append(f"damping.x_start = {dz['x_start']!r}: must be < tank.length = {length!r}")
+    boxes = []
+    for i, b in enumerate(doc["bodies"]):
+        key = f"bodies[{i}] ({b['name']})"
+        x0, x1 = b["center"][0] - 0.5 * b["width"], b["center"][0] + 0.5 * b["width"]
+        y0, y1 = b["center"][1] - 0.5 * b["height"], b["center"][1] + 0.5 * b["height"]
+        for what, size in (("width", b["width"]), ("height", b["height"])):
+            if size < 3 * dx:
+                problems.append(f"{key}.{what} = {size!r}: narrower than three particle spacings "
+                                f"(must be >= {3 * dx!r} at numerics.dx = {dx!r})")
+        if x0 < 2 * dx or x1 > length - 2 * dx:
+            problems.append(f"{key}: spans x = {x0:.4g} .. {x1:.4g} m; must lie inside the tank, "
+                            f"2 dx from its walls ({2 * dx:.4g} .. {length - 2 * dx:.4g})")
+        if y0 < 2 * dx:
+            problems.append(f"{key}: its bottom y = {y0:.4g} m is under or on the bed; must be >= {2 * dx:.4g} "
+                            "(a body resting on the bed is not supported)")
+        if wm is not None and x0 < wm["x"] + 0.5 * wm.get("stroke", 0.0) + 2 * dx:
+            problems.append(f"{key}: starts at x = {x0:.4g} m, within the paddle's reach; must be > "
+                            f"{wm['x'] + 0.5 * wm.get('stroke', 0.0) + 2 * dx:.4g}")
+        if dz is not None and x1 > dz["x_start"]:
+            problems.append(f"{key}: ends at x = {x1:.4g} m, inside the damping zone "
+                            f"(damping.x_start = {dz['x_start']!r}); the zone must start behind the body")
+        for j, (name_o, o) in enumerate(boxes):
+            if x0 < o[1] and o[0] < x1 and y0 < o[3] and o[2] < y1:
+                problems.append(f"{key}: overlaps bodies[{j}] ({name_o})")
+        boxes.append((b["name"], (x0, x1, y0, y1)))
     out = doc["output"]
     for i, t in enumerate(out["snapshot_times"]):
         if t > doc["run"]["duration"]:
@@ -328,6 +370,7 @@ def from_dict(doc: dict) -> Scene:
         wavemaker=Wavemaker(**{"stroke": None, "motion_file": None, "wave_height": None,
                                "wave_period": None, **d["wavemaker"]}) if "wavemaker" in d else None,
         damping=Damping(**d["damping"]) if "damping" in d else None,
+        bodies=tuple(Body(**{**b, "center": tuple(b["center"])}) for b in d["bodies"]),
         source=d,
         raw=copy.deepcopy(doc),
     )

@@ -5,7 +5,7 @@ import numpy as np
 
 from .config import Scene
 from .kernels.eos import hydrostatic_density
-from .particles import FLUID, PADDLE, WALL, Particles, concatenate
+from .particles import BODY, FLUID, PADDLE, WALL, Particles, concatenate
 
 WALL_LAYERS = 2
 
@@ -67,9 +67,52 @@ def paddle(scene: Scene):
                 kind=np.full(x.size, PADDLE))
 
 
+def body_particles(scene: Scene, index: int):
+    """Two layers of boundary particles inside a rectangular body's outline, on a lattice
+    centred on the body (the outline represented is round(width/dx) dx wide and
+    round(height/dx) dx high); kind BODY + index, m = rho0 dx^2."""
+    b = scene.bodies[index]
+    dx, f, w = scene.numerics.dx, scene.fluid, scene.water
+    nx = max(3, int(round(b.width / dx)))
+    ny = max(3, int(round(b.height / dx)))
+    i, j = np.meshgrid(np.arange(nx), np.arange(ny), indexing="xy")
+    i, j = i.ravel(), j.ravel()
+    layer = np.minimum.reduce([i, nx - 1 - i, j, ny - 1 - j])
+    keep = layer < WALL_LAYERS
+    x = b.center[0] + (i[keep] - 0.5 * (nx - 1)) * dx
+    y = b.center[1] + (j[keep] - 0.5 * (ny - 1)) * dx
+    rho = np.where(y < w.depth, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
+                                                    scene.eos_b, f.gamma, f.gravity), f.reference_density)
+    return dict(x=x, y=y, rho=rho, mass=np.full(x.size, f.reference_density * dx**2),
+                kind=np.full(x.size, BODY + index))
+
+
+def represented_bounds(scene: Scene, index: int):
+    """(x_min, x_max, y_min, y_max) of the outline the body's particles represent, m."""
+    b = scene.bodies[index]
+    dx = scene.numerics.dx
+    hw = 0.5 * max(3, int(round(b.width / dx))) * dx
+    hh = 0.5 * max(3, int(round(b.height / dx))) * dx
+    return b.center[0] - hw, b.center[0] + hw, b.center[1] - hh, b.center[1] + hh
+
+
+def _outside_bodies(scene: Scene, x, y):
+    """Fluid lattice points at least dx/2 outside every body outline."""
+    ok = np.ones(x.size, dtype=bool)
+    half = 0.5 * scene.numerics.dx * (1.0 - 1e-9)
+    for k in range(len(scene.bodies)):
+        x0, x1, y0, y1 = represented_bounds(scene, k)
+        ok &= ~((x > x0 - half) & (x < x1 + half) & (y > y0 - half) & (y < y1 + half))
+    return ok
+
+
 def build(scene: Scene) -> Particles:
     """All particles of a scene."""
-    parts = [fluid_block(scene), tank_walls(scene)]
+    fluid = fluid_block(scene)
+    if scene.bodies:
+        keep = _outside_bodies(scene, fluid["x"], fluid["y"])
+        fluid = {key: v[keep] for key, v in fluid.items()}
+    parts = [fluid, tank_walls(scene)] + [body_particles(scene, k) for k in range(len(scene.bodies))]
     if scene.wavemaker is not None:
         parts.append(paddle(scene))
     return concatenate(parts)

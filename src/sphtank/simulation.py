@@ -24,6 +24,7 @@ import xarray as xr
 
 from . import output
 from .kernels import checks
+from .kernels.body import body_loads
 from .kernels.interpolate import probe_pressure, surface_elevation
 from .model import Model
 from .particles import KIND_NAMES
@@ -93,7 +94,11 @@ class TimeSeriesWriter:
         self._eta = np.zeros(len(self.gauges))
         self._pp = np.zeros(len(self.probes))
         self._pw = np.zeros(len(self.probes))
-        self.rows = {k: [] for k in ("time", "step", "dt", "elevation", "pressure", "coverage",
+        self.bodies = sc.bodies
+        self._bxc = np.array([b.center[0] for b in self.bodies], dtype=float)
+        self._byc = np.array([b.center[1] for b in self.bodies], dtype=float)
+        self._loads = np.zeros((len(self.bodies), 3))
+        self.rows = {k: [] for k in ("time", "step", "dt", "elevation", "pressure", "coverage", "loads",
                                      "mass", "ke", "pe", "dev", "vmax", "n_fluid")}
         self.attrs = dict(attrs or {})
 
@@ -106,6 +111,8 @@ class TimeSeriesWriter:
         if self.probes:
             probe_pressure(self.px, self.py, p.x, p.y, p.rho, p.mass, m.pressure, p.kind,
                            m.cell_start, k, k.span, self._pp, self._pw)
+        if self.bodies:
+            body_loads(p.x, p.y, m.ax, m.ay, p.mass, p.kind, self._bxc, self._byc, self._loads)
         mass, ke, pe, dev, vmax, nf = checks.fluid_diagnostics(p.x, p.y, p.vx, p.vy, p.rho, p.mass,
                                                           p.kind, -k.gy, k.rho0)
         r = self.rows
@@ -115,6 +122,7 @@ class TimeSeriesWriter:
         r["elevation"].append(self._eta - m.scene.water.depth)
         r["pressure"].append(self._pp.copy())
         r["coverage"].append(self._pw.copy())
+        r["loads"].append(self._loads.copy())
         r["mass"].append(mass)
         r["ke"].append(ke)
         r["pe"].append(pe)
@@ -129,8 +137,18 @@ class TimeSeriesWriter:
         elev = np.array(r["elevation"]).reshape(nt, ng)
         pres = np.array(r["pressure"]).reshape(nt, npb)
         cov = np.array(r["coverage"]).reshape(nt, npb)
+        loads = np.array(r["loads"]).reshape(nt, len(self.bodies), 3)
+        body_vars = {}
+        if self.bodies:
+            for c, (name, units, what) in enumerate((("body_force_x", "N m-1", "horizontal hydrodynamic force"),
+                                                     ("body_force_y", "N m-1", "vertical hydrodynamic force (buoyancy included, weight not)"),
+                                                     ("body_moment", "N", "hydrodynamic moment about the body centre, anticlockwise positive (N m per m)"))):
+                body_vars[name] = (("time", "body"), loads[:, :, c],
+                                   {"units": units, "long_name": what + ", summed over the body's particles (6.1-6.2), "
+                                    "from the rates of the step's start"})
         ds = xr.Dataset(
             {
+                **body_vars,
                 "elevation": (("time", "gauge"), elev,
                               {"units": "m", "long_name": "free-surface elevation above still water level"}),
                 "pressure": (("time", "probe"), pres,
@@ -153,6 +171,9 @@ class TimeSeriesWriter:
                 "probe": ("probe", [p.name for p in self.probes], {"long_name": "pressure probe"}),
                 "probe_x": ("probe", self.px, {"units": "m", "long_name": "probe x"}),
                 "probe_y": ("probe", self.py, {"units": "m", "long_name": "probe y"}),
+                "body": ("body", [b.name for b in self.bodies], {"long_name": "rigid body"}),
+                "body_x": ("body", self._bxc, {"units": "m", "long_name": "body centre x"}),
+                "body_y": ("body", self._byc, {"units": "m", "long_name": "body centre y"}),
             },
         )
         ds.attrs.update(self.attrs)

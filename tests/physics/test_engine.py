@@ -88,13 +88,14 @@ def test_outputs_land_exactly_on_their_times(load_case, tmp_path):
 @pytest.mark.parametrize("extras", [(0.0, 0.0), (0.5, 0.1)])
 def test_fast_pair_kernel_equals_reference_loop(load_case, extras):
     """The neighbour-list kernel computes the same rates as the plain gather loop
-    (to round-off), in a dam break where fluid, walls and free surface all meet."""
+    (to round-off), in a dam break where fluid, walls, a body and free surface all meet."""
     from sphtank.kernels.rates import pair_rates_reference
 
     xsph, ddt = extras
     scene = config.replace(load_case("dam_break"), numerics={"dx": 0.04, "xsph_epsilon": xsph,
                                                              "density_diffusion": ddt},
-                           output={"snapshot_times": []})
+                           output={"snapshot_times": []},
+                           bodies=[{"name": "box", "center": [1.6, 0.3], "width": 0.4, "height": 0.2}])
     m = Model(scene)
     for _ in range(300):
         m.advance(m.prepare())

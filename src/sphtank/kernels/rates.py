@@ -80,6 +80,7 @@ def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_st
         xlo = max(cix - span, 0)
         xhi = min(cix + span, ncx - 1)
         moving = ki == FLUID or ki >= BODY
+        boundary = ki != FLUID
         if ki != FLUID:
             nfl = 0
             for iy in range(ylo, yhi + 1):
@@ -129,7 +130,8 @@ def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_st
                 vdotr = dvx * dx + dvy * dy
                 mj = mass[j]
                 if moving:
-                    d_rho += mj * fw * vdotr
+                    if not boundary:
+                        d_rho += mj * fw * vdotr
                     if k.ddt > 0.0 and kj == FLUID and ki == FLUID:
                         # delta-SPH with the hydrostatic part removed (Fourtakas et al. 2019)
                         rhoj = rho[j]
@@ -144,11 +146,11 @@ def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_st
                     coef = mj * pij * fw
                     a_x -= coef * dx
                     a_y -= coef * dy
-                    if k.xsph > 0.0 and kj == FLUID:
+                    if k.xsph > 0.0 and kj == FLUID and ki == FLUID:
                         wv = k.ad * t * t * t * t * (2.0 * q + 1.0) * 2.0 * mj / (rhoi + rho[j])
                         s_x -= wv * dvx
                         s_y -= wv * dvy
-                elif kj == FLUID or kj >= BODY:
+                if boundary and (kj == FLUID or kj >= BODY):
                     d_rho += mj * fw * vdotr
                     if kj == FLUID:
                         rhoj = rho[j]
@@ -348,34 +350,39 @@ def pair_rates(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, n_moving, k,
     """The rates of pair_rates_reference (same equations, same outputs) over neighbour
     lists: one branch-free, vectorised loop per fluid or body particle.  Each particle's
     sums run over its own list in a fixed order, so the result does not depend on the
-    thread count.  Boundary particles without fluid or body neighbours are skipped."""
+    thread count.  Boundary particles without fluid or body neighbours are skipped.
+    Body particles are boundary particles (their density from the fluid side, 4-5) that
+    also get the momentum sum, m_a times which is their load (6.1)."""
     extras = k.xsph > 0.0 or k.ddt > 0.0
     for i in prange(x.shape[0]):
         ki = kind[i]
         nb = ((count[i] + LIST_PAD - 1) // LIST_PAD) * LIST_PAD
+        a_x = 0.0
+        a_y = 0.0
+        mum = 0.0
+        s_x = 0.0
+        s_y = 0.0
         if ki == FLUID or ki >= BODY:
             d_rho, a_x, a_y, mum = _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, nb, k)
-            s_x = 0.0
-            s_y = 0.0
             if extras and ki == FLUID:
                 s_x, s_y, dd = _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, k)
                 d_rho += dd
-            ax[i] = a_x
-            ay[i] = a_y
+        if ki == FLUID:
             drho[i] = d_rho
-            xsx[i] = s_x
-            xsy[i] = s_y
-            mu_max[i] = mum
             for r in range(N_BSUM):
                 bsum[r, i] = 0.0
         else:
             _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, count[i], n_moving[i], k,
-                           ax, ay, drho, xsx, xsy, mu_max, bsum)
+                           drho, bsum)
+        ax[i] = a_x
+        ay[i] = a_y
+        xsx[i] = s_x
+        xsy[i] = s_y
+        mu_max[i] = mum
 
 
 @njit(cache=True, inline="always")
-def _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, cnt, n_mov, k,
-                   ax, ay, drho, xsx, xsy, mu_max, bsum):
+def _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, cnt, n_mov, k, drho, bsum):
     """A boundary particle: continuity from fluid and body neighbours, and the sums over
     fluid neighbours that the density correction uses (method.md 4, 5)."""
     d_rho = 0.0
@@ -413,12 +420,7 @@ def _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, cnt, n_mov, k,
                 b_vw += vw
                 b_mw += wij * mj
                 b_pw += (pr[j] * rhoj * rhoj + rhoj * (k.gx * dx + k.gy * dy)) * vw
-    ax[i] = 0.0
-    ay[i] = 0.0
     drho[i] = d_rho
-    xsx[i] = 0.0
-    xsy[i] = 0.0
-    mu_max[i] = 0.0
     bsum[B_COUNT, i] = b_n
     bsum[B_RHO, i] = b_rho
     bsum[B_Y, i] = b_y

@@ -124,6 +124,21 @@ properties:
       x_start: {type: number, exclusiveMinimum: 0, description: "start of the zone, m"}
       length: {type: number, exclusiveMinimum: 0, description: "length L over which the damping rises to full, m"}
       strength: {type: number, exclusiveMinimum: 0, default: 10.0, description: "beta_max, 1/s"}
+  bodies:
+    type: array
+    default: []
+    description: rigid bodies of two layers of boundary particles inside their outline
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, center, width, height]
+      properties:
+        name: {type: string}
+        shape: {enum: [rectangle], default: rectangle}
+        center: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "centre (x, y), m"}
+        width: {type: number, exclusiveMinimum: 0, description: "length along x, m"}
+        height: {type: number, exclusiveMinimum: 0, description: "height along y, m"}
+        motion: {enum: [fixed], default: fixed, description: "fixed (free and moored bodies: the floating-body issue)"}
   probes:
     type: array
     default: []
