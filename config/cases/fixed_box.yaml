@@ -1,0 +1,54 @@
+# Validation case 1 (paper Sec. 4.1, NOTES.md): a fixed, semi-immersed box, 0.63 m wide and
+# 0.15 m high, its front face 2.0 m from the wavemaker and its back face 0.3 m from the
+# damping zone; depth 0.6 m; the nine pressure probes of Table 1 on its surface.
+name: fixed_box
+description: fixed surface-piercing box 0.63 m x 0.15 m, draft 0.075 m, T = 1.0 s, H = 0.04 m (case 1)
+tank:
+  length: 5.44     # m: paddle 0.2 + 2.0 + box 0.63 + 0.3 + damping 2.31 (inferred: about 5.4 m)
+  height: 0.9      # m (assumption)
+water:
+  depth: 0.6       # m (NOTES.md, inferred)
+numerics:
+  dx: 0.02
+  h_over_dx: 1.5
+  sound_speed_coefficient: 10
+  alpha: 0.01
+  cfl: 0.2
+  integrator: verlet
+wavemaker:
+  type: piston
+  x: 0.2           # m (assumption: as in case 2)
+  wave_height: 0.04   # m: ASSUMPTION, the paper does not give H for case 1 (small steepness)
+  wave_period: 1.0    # s: inferred (lf/L = 0.41 as in the study)
+  second_order: true
+  ramp_periods: 2
+  absorption: {enabled: true}   # the paper's "active absorbing wavemaker"
+damping:
+  x_start: 3.13    # m: 0.3 m behind the box's back face (paper)
+  length: 2.31     # m: 1.5 L (assumption, as in case 2)
+  strength: 10.0
+bodies:
+  - {name: box, center: [2.515, 0.6], width: 0.63, height: 0.15, motion: fixed}
+run:
+  duration: 20.0   # s (paper)
+output:
+  every: 0.01
+  snapshot_times: []
+# Table 1 probes, on the box surface (coordinates relative to the box centre (2.515, 0.6));
+# fluid-only Shepard interpolation at the surface point, so a wet surface point has a
+# kernel coverage of about 1/2 and a dry one (probes 1 and 9 in troughs) reads 0.
+probes:
+  - {name: P1, x: 2.200, y: 0.600}
+  - {name: P2, x: 2.200, y: 0.562}
+  - {name: P3, x: 2.200, y: 0.525}
+  - {name: P4, x: 2.357, y: 0.525}
+  - {name: P5, x: 2.515, y: 0.525}
+  - {name: P6, x: 2.673, y: 0.525}
+  - {name: P7, x: 2.830, y: 0.525}
+  - {name: P8, x: 2.830, y: 0.562}
+  - {name: P9, x: 2.830, y: 0.600}
+gauges:
+  - {name: U1, x: 1.000}   # upstream pair a quarter wavelength apart (Goda & Suzuki)
+  - {name: U2, x: 1.385}
+  - {name: U3, x: 1.700}   # third gauge for Mansard & Funke
+  - {name: T1, x: 3.000}   # transmitted, 0.17 m behind the back face
