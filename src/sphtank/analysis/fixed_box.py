@@ -1,0 +1,67 @@
+"""Validation case 1: SPH pressures, reflection and transmission of a fixed box against
+the linear solution of Mei & Black (theory.mei_black, method.md 10).
+
+The theory is evaluated for the incident amplitude the SPH tank actually delivers
+(separated from the upstream gauges), so that the comparison tests the structure's
+response, not the wavemaker.  Phases are compared through the incident wave's phase
+at the box centre: the theory's t = 0 is the instant the incident crest passes it.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ..scene import represented_bounds
+from ..theory import mei_black
+from .harmonics import harmonic
+from .reflection import goda_suzuki, mansard_funke
+
+
+def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_modes=80):
+    """A table (one row per probe) and a dict of wave coefficients.
+
+    run: the case's run.nc dataset; scene: its Scene (one fixed body, the box); window:
+    (t0, t1) in s, steady periods.  Dynamic pressure = p - rho0 g (d - y) at each probe.
+    """
+    wm, body = scene.wavemaker, scene.bodies[0]
+    T, depth = wm.wave_period, scene.water.depth
+    rho, g = scene.fluid.reference_density, scene.fluid.gravity
+    t = run.time.values
+    xs = [float(run.gauge_x.sel(gauge=n)) for n in upstream]
+    etas = [run.elevation.sel(gauge=n).values for n in upstream]
+    two = goda_suzuki(t, etas[0], etas[1], xs[0], xs[1], T, depth, window=window)
+    three = mansard_funke(t, etas, xs, T, depth, window=window) if len(upstream) >= 3 else None
+    a_i = two.incident_amplitude
+    trans = harmonic(t, run.elevation.sel(gauge=downstream).values, T, window=window)
+    # the outline the particles represent (at dx = 0.02 the 0.63 x 0.15 box is 0.64 x 0.16)
+    x0, x1, y0, _ = represented_bounds(scene, 0)
+    theory = mei_black.solve(depth, x1 - x0, T, draft=depth - y0, n_modes=n_modes, rho=rho, g=g,
+                             amplitude=a_i)
+    omega = 2.0 * np.pi / T
+    k = two.wavenumber
+    t_ref = (k * body.center[0] + two.incident_phase) / omega  # incident crest at the box centre
+    rows = []
+    # a probe on the nominal outline maps to the same place on the represented one
+    sx = (x1 - x0) / body.width
+    sy = (depth - y0) / (depth - (body.center[1] - 0.5 * body.height))
+    for name, px, py in zip(run.probe.values, run.probe_x.values, run.probe_y.values):
+        p = run.pressure.sel(probe=name).values - rho * g * (depth - py)
+        fit = harmonic(t, p, T, window=window)
+        p_hat = complex(theory.pressure(sx * (px - body.center[0]), sy * (py - depth)))
+        phase_theory = (omega * t_ref + np.angle(p_hat)) % (2 * np.pi)
+        dphi = (fit.phase[0] - phase_theory + np.pi) % (2 * np.pi) - np.pi
+        cov = run.coverage.sel(probe=name).where((run.time >= window[0]) & (run.time <= window[1]),
+                                                 drop=True).values
+        rows.append({"probe": str(name), "x_rel_m": px - body.center[0], "y_rel_m": py - depth,
+                     "sph_amplitude_Pa": fit.amplitude[0], "theory_amplitude_Pa": abs(p_hat),
+                     "ratio": fit.amplitude[0] / abs(p_hat), "phase_error_rad": dphi,
+                     "second_harmonic_Pa": fit.amplitude[1],
+                     "dry_fraction": float(np.mean(cov < 0.1))})
+    waves = {
+        "incident_height_m": 2 * a_i, "K_R_sph_two_point": two.reflection_coefficient,
+        "K_R_sph_three_gauge": three.reflection_coefficient if three else np.nan,
+        "K_T_sph": trans.amplitude[0] / a_i, "K_R_theory": theory.K_R, "K_T_theory": theory.K_T,
+        "spacing_warning": two.warning, "window_s": tuple(window),
+        "represented_width_m": x1 - x0, "represented_draft_m": depth - y0,
+    }
+    return pd.DataFrame(rows), waves
