@@ -58,6 +58,7 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
                      "second_harmonic_Pa": fit.amplitude[1],
                      "dry_fraction": float(np.mean(cov < 0.1))})
     waves = {
+        "t_ref_s": t_ref, "amplitude_m": a_i,
         "incident_height_m": 2 * a_i, "K_R_sph_two_point": two.reflection_coefficient,
         "K_R_sph_three_gauge": three.reflection_coefficient if three else np.nan,
         "K_T_sph": trans.amplitude[0] / a_i, "K_R_theory": theory.K_R, "K_T_theory": theory.K_T,
@@ -65,3 +66,21 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
         "represented_width_m": x1 - x0, "represented_draft_m": depth - y0,
     }
     return pd.DataFrame(rows), waves
+
+
+def theory_series(run, scene, window, t):
+    """Linear dynamic pressure series at each probe (Pa, rows = probes) in the run's time,
+    for the incident amplitude and phase that compare() finds."""
+    _, waves = compare(run, scene, window)
+    body = scene.bodies[0]
+    depth = scene.water.depth
+    x0, x1, y0, _ = represented_bounds(scene, 0)
+    th = mei_black.solve(depth, x1 - x0, scene.wavemaker.wave_period, draft=depth - y0, n_modes=80,
+                         rho=scene.fluid.reference_density, g=scene.fluid.gravity,
+                         amplitude=waves["amplitude_m"])
+    sx = (x1 - x0) / body.width
+    sy = (depth - y0) / (depth - (body.center[1] - 0.5 * body.height))
+    out = []
+    for px, py in zip(run.probe_x.values, run.probe_y.values):
+        out.append(th.pressure_series(sx * (px - body.center[0]), sy * (py - depth), t - waves["t_ref_s"]))
+    return out

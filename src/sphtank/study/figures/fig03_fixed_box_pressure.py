@@ -1,0 +1,43 @@
+"""Fig. 3 analogue: dynamic pressure at the nine probes of Table 1 on the fixed box,
+SPH against the linear solution of Mei & Black for the incident wave SPH delivers."""
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from ...analysis.fixed_box import compare, theory_series  # noqa: E402
+from ..style import footer, source_line  # noqa: E402
+
+
+def make(run, scene, window, path):
+    table, waves = compare(run, scene, window)
+    t = run.time.values
+    sel = (t >= window[0]) & (t <= window[1])
+    fig, axes = plt.subplots(3, 3, figsize=(11, 7.5), sharex=True)
+    rho, g, d = scene.fluid.reference_density, scene.fluid.gravity, scene.water.depth
+    series = theory_series(run, scene, window, t[sel])
+    for ax, (i, row), th in zip(axes.ravel(), table.iterrows(), series):
+        name = row["probe"]
+        py = float(run.probe_y.sel(probe=name))
+        p = run.pressure.sel(probe=name).values[sel] - rho * g * (d - py)
+        ax.plot(t[sel], p, lw=0.8, label="SPH")
+        ax.plot(t[sel], th, lw=1.0, ls="--", label="Mei & Black (linear)")
+        ax.set_title(f"{name} ({row['x_rel_m']:+.3f}, {row['y_rel_m']:+.3f}) m: "
+                     f"ratio {row['ratio']:.2f}", fontsize=9)
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("t (s)")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("dynamic pressure (Pa)")
+    axes[0, 0].legend(fontsize=8)
+    fig.suptitle(f"Fixed box: K_R {waves['K_R_sph_two_point']:.3f} (theory {waves['K_R_theory']:.3f}), "
+                 f"K_T {waves['K_T_sph']:.3f} (theory {waves['K_T_theory']:.3f}), "
+                 f"incident H {waves['incident_height_m'] * 100:.2f} cm", fontsize=10)
+    footer(fig, source_line(run, f"window {window[0]:g}-{window[1]:g} s; paper: Ren et al., Fig. 3"))
+    fig.tight_layout(rect=(0, 0.02, 1, 0.97))
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return table, waves
