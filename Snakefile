@@ -9,8 +9,11 @@ validate(config, "workflow/schemas/config.schema.yaml")
 include: "workflow/rules/common.smk"
 include: "workflow/rules/engine.smk"
 include: "workflow/rules/calibrate.smk"
+include: "workflow/rules/validate.smk"
 
 
 rule all:
     input:
         expand("results/{profile}/cases/{case}/run.nc", profile=PROFILE, case=config["engine_cases"]),
+        f"results/{PROFILE}/tables/fixed_box_pressure.csv",
+        f"results/{PROFILE}/figures/fig03_fixed_box_pressure.png",

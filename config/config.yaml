@@ -9,8 +9,10 @@ profiles:
     numerics: {dx: 0.02}
   smoke:                  # coarse and short: a test of the workflow, not of the physics
     numerics: {dx: 0.04}
-    run: {duration: 0.2}
+    run: {duration: 1.2}
     output: {snapshot_times: [0.0]}
+  # (the smoke profile's 1.2 s hold no steady waves: its fixed-box table and figure test
+  #  the plumbing only, with the window below clipped to the last period of the run)
 
 # engine validation cases (config/cases/<name>.yaml)
 engine_cases: [still_water, dam_break]
@@ -24,3 +26,8 @@ waves:
 calibration:
   base: wave_tank    # empty-tank scene under config/cases/ (piston at 0.2 m)
   x_target: 2.95     # m: the body's centroid in case 2 (NOTES.md); assumed for the study too
+
+# validation case 1: steady periods used for the comparison (s); a run shorter than the
+# window uses its last period instead (and says so in the table)
+fixed_box:
+  window: [8.0, 20.0]

@@ -33,3 +33,9 @@ properties:
     properties:
       base: {type: string, description: "empty-tank scene under config/cases/"}
       x_target: {type: number, exclusiveMinimum: 0, description: "x where H must match, m"}
+  fixed_box:
+    type: object
+    additionalProperties: false
+    required: [window]
+    properties:
+      window: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "steady window, s"}

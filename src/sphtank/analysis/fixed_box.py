@@ -25,6 +25,7 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
     """
     wm, body = scene.wavemaker, scene.bodies[0]
     T, depth = wm.wave_period, scene.water.depth
+    window = clip_window(window, float(run.time[-1]), T)
     rho, g = scene.fluid.reference_density, scene.fluid.gravity
     t = run.time.values
     xs = [float(run.gauge_x.sel(gauge=n)) for n in upstream]
@@ -66,6 +67,15 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
         "represented_width_m": x1 - x0, "represented_draft_m": depth - y0,
     }
     return pd.DataFrame(rows), waves
+
+
+def clip_window(window, t_end, period):
+    """The window, or the run's last period when the run ends before window[0] + period."""
+    if t_end < period:
+        raise ValueError(f"the run holds {t_end:.3g} s, less than one wave period ({period} s)")
+    if t_end < window[0] + period:
+        return (t_end - period, t_end)
+    return (window[0], min(window[1], t_end))
 
 
 def theory_series(run, scene, window, t):

@@ -8,11 +8,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ...analysis.fixed_box import compare, theory_series  # noqa: E402
+from ...analysis.fixed_box import clip_window, compare, theory_series  # noqa: E402
 from ..style import footer, source_line  # noqa: E402
 
 
 def make(run, scene, window, path):
+    window = clip_window(window, float(run.time[-1]), scene.wavemaker.wave_period)
     table, waves = compare(run, scene, window)
     t = run.time.values
     sel = (t >= window[0]) & (t <= window[1])

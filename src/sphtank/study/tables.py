@@ -1,0 +1,39 @@
+"""The study's tables, as CSV and Markdown, each stating where its numbers came from."""
+from __future__ import annotations
+
+import pandas as pd
+
+from ..analysis.fixed_box import clip_window, compare
+from ..output import write_text
+from .style import source_line
+
+
+def fixed_box_pressure(run, scene, window, csv_path, md_path):
+    """Validation case 1: first-harmonic dynamic pressure at the Table 1 probes, SPH
+    against Mei & Black, then the reflection and transmission coefficients."""
+    window = clip_window(window, float(run.time[-1]), scene.wavemaker.wave_period)
+    table, waves = compare(run, scene, window)
+    table = table.assign(error_pct=100.0 * (table.ratio - 1.0))
+    waves_rows = pd.DataFrame([
+        {"quantity": "K_R (two-point U1-U2)", "sph": waves["K_R_sph_two_point"], "theory": waves["K_R_theory"]},
+        {"quantity": "K_R (three-gauge U1-U3)", "sph": waves["K_R_sph_three_gauge"], "theory": waves["K_R_theory"]},
+        {"quantity": "K_T (T1 / incident)", "sph": waves["K_T_sph"], "theory": waves["K_T_theory"]},
+    ])
+    waves_rows["difference"] = waves_rows.sph - waves_rows.theory
+    src = source_line(run, f"steady window {window[0]:g}-{window[1]:g} s; incident H "
+                      f"{100 * waves['incident_height_m']:.2f} cm; theory for the represented box "
+                      f"{waves['represented_width_m']:.3f} m wide, draft {waves['represented_draft_m']:.3f} m")
+    csv = f"# {src}\n" + table.to_csv(index=False, float_format="%.4g") + "\n" + \
+        waves_rows.to_csv(index=False, float_format="%.4g")
+    write_text(csv, csv_path)
+    md = (f"# Validation case 1: fixed box, dynamic pressure against Mei & Black\n\n_{src}_\n\n"
+          "The paper gives this comparison only as graphs (Fig. 3); the theory column is the linear "
+          "solution (theory/mei_black.py, 80 modes) for the incident wave the SPH tank delivers. "
+          "Probes 1 and 9 sit at the still water level and dry in troughs (dry fraction column): "
+          "their first harmonic is not comparable with linear theory.\n\n"
+          + table.round(3).to_markdown(index=False) + "\n\n" + waves_rows.round(3).to_markdown(index=False) + "\n")
+    write_text(md, md_path)
+    return table, waves
+
+
+__all__ = ["fixed_box_pressure"]

@@ -1,0 +1,12 @@
+"""table_fixed_box_pressure: case 1 probes and K_R, K_T against Mei & Black -> CSV + Markdown."""
+import logging
+
+import xarray as xr
+
+from sphtank import config
+from sphtank.study.tables import fixed_box_pressure
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+with xr.open_dataset(snakemake.input.run, engine="netcdf4") as run:
+    fixed_box_pressure(run, config.load(snakemake.input.case), tuple(snakemake.params.window),
+                       snakemake.output.csv, snakemake.output.md)
