@@ -86,7 +86,7 @@ def cmd_run(args):
     threads = _set_threads(args.threads)
     (out / "case.yaml").write_text(scene.to_yaml())
     log.info(f"case {scene.name} ({scene.hash()}) on {threads} thread(s) -> {out}")
-    sim = from_scene(scene, out)
+    sim = from_scene(scene, out, checkpoints=True)
     try:
         sim.run(progress=Progress(scene.output.progress_every, terminal=not args.quiet))
     except InstabilityError as exc:

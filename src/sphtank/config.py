@@ -83,6 +83,7 @@ class Output:
     every: float  # time-series interval, s
     snapshot_times: tuple[float, ...]  # particle snapshot times, s
     progress_every: float  # percent between log lines
+    checkpoint_every: float = 2.0  # simulated time between checkpoints, s (0 = none)
 
 
 @dataclass(frozen=True)
@@ -364,7 +365,7 @@ def from_dict(doc: dict) -> Scene:
         numerics=Numerics(**{**num, "boundary_correction": BoundaryCorrection(**num["boundary_correction"])}),
         run=Run(duration=d["run"]["duration"], max_steps=d["run"].get("max_steps")),
         output=Output(every=out["every"], snapshot_times=tuple(sorted(times)),
-                      progress_every=out["progress_every"]),
+                      progress_every=out["progress_every"], checkpoint_every=out["checkpoint_every"]),
         probes=tuple(Probe(**p) for p in d["probes"]),
         gauges=tuple(Gauge(**g) for g in d["gauges"]),
         wavemaker=Wavemaker(**{"stroke": None, "motion_file": None, "wave_height": None,

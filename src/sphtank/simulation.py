@@ -130,6 +130,12 @@ class TimeSeriesWriter:
         r["vmax"].append(vmax)
         r["n_fluid"].append(nf)
 
+    def state(self):
+        return {k: list(v) for k, v in self.rows.items()}
+
+    def load_state(self, st):
+        self.rows = {k: list(v) for k, v in st.items()}
+
     def dataset(self) -> xr.Dataset:
         r = self.rows
         nt = len(r["time"])
@@ -208,6 +214,14 @@ class SnapshotWriter:
         p[m.p.pid] = m.pressure
         self.fields["p"].append(p)
 
+    def state(self):
+        return {"times": list(self.times), "steps": list(self.steps),
+                "fields": {k: list(v) for k, v in self.fields.items()}}
+
+    def load_state(self, st):
+        self.times, self.steps = list(st["times"]), list(st["steps"])
+        self.fields = {k: list(v) for k, v in st["fields"].items()}
+
     def dataset(self) -> xr.Dataset:
         meta = {"x": ("m", "x position"), "y": ("m", "y position"), "vx": ("m s-1", "x velocity"),
                 "vy": ("m s-1", "y velocity"), "rho": ("kg m-3", "density"), "p": ("Pa", "pressure")}
@@ -270,6 +284,7 @@ class Simulation:
         self.callbacks: dict = {}
         self.wall_start = None
         self.wall_time = 0.0
+        self.resumed_wall_time = 0.0  # wall time of the runs before a resume, s
         self.status = "not started"
         sc = model.scene
         self._guard_args = (sc.fluid.reference_density, sc.numerics.density_bound,
@@ -326,9 +341,13 @@ class Simulation:
             if sched is not None and sched.due(t):
                 w(self)
 
+    def elapsed(self) -> float:
+        """Wall time so far, including the runs before a resume, s."""
+        return self.resumed_wall_time + (_time.perf_counter() - self.wall_start if self.wall_start else 0.0)
+
     def _finalize(self, status):
         self.status = status
-        self.wall_time = _time.perf_counter() - self.wall_start
+        self.wall_time = self.elapsed()
         for w in self.outputs.values():
             w.finalize(self, status)
 
@@ -368,18 +387,25 @@ class Simulation:
             self._finalize(f"interrupted: {type(exc).__name__}: {exc}")
             raise
         self._finalize("completed")
+        path = getattr(self, "checkpoint_path", None)
+        if path is not None and Path(path).exists():
+            Path(path).unlink()  # the finished outputs supersede it
         return self
 
     def _flush(self):
         """Write what the time-series writers have so far (a killed run keeps it)."""
-        self.wall_time = _time.perf_counter() - self.wall_start
+        self.wall_time = self.elapsed()
         for w in self.outputs.values():
             if isinstance(w, TimeSeriesWriter):
                 w.finalize(self, "running")
 
 
-def from_scene(scene, out_dir, progress=False) -> Simulation:
-    """The standard simulation of a scene: run.nc and fields.nc in out_dir."""
+def from_scene(scene, out_dir, checkpoints=False) -> Simulation:
+    """The standard simulation of a scene: run.nc and fields.nc in out_dir; with
+    checkpoints=True also out_dir/checkpoint.pkl every output.checkpoint_every seconds,
+    and a resume from it when one of the same scene is there."""
+    from .checkpoint import Checkpoint, restore
+
     out_dir = Path(out_dir)
     model = Model(scene)
     sim = Simulation(model, stop_time=scene.run.duration, max_steps=scene.run.max_steps)
@@ -387,6 +413,11 @@ def from_scene(scene, out_dir, progress=False) -> Simulation:
     if scene.output.snapshot_times:
         sim.outputs["fields"] = SnapshotWriter(model, out_dir / "fields.nc",
                                                Times(scene.output.snapshot_times))
+    if checkpoints and scene.output.checkpoint_every > 0:
+        path = out_dir / "checkpoint.pkl"
+        sim.callbacks["checkpoint"] = Checkpoint(path, Seconds(scene.output.checkpoint_every))
+        sim.checkpoint_path = path
+        restore(sim, path)
     return sim
 
 

@@ -12,4 +12,4 @@ logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,
                     format="%(asctime)s %(levelname)s %(message)s")
 scene = config.load(snakemake.input.case)
 out = Path(snakemake.output.run).parent
-from_scene(scene, out).run(progress=True)
+from_scene(scene, out, checkpoints=True).run(progress=True)  # resumes an interrupted run

@@ -86,6 +86,8 @@ properties:
       snapshot_times: {type: array, items: {type: number, minimum: 0}, default: [],
                        description: "times of particle snapshots written to fields.nc, s"}
       snapshot_every: {type: number, exclusiveMinimum: 0, description: "interval of particle snapshots, s (adds to snapshot_times)"}
+      checkpoint_every: {type: number, minimum: 0, default: 2.0,
+                         description: "simulated time between checkpoints of `sphtank run`, s (0 = none); a rerun resumes from the last"}
       progress_every: {type: number, exclusiveMinimum: 0, maximum: 50, default: 5,
                        description: "log a progress line every this many percent"}
   wavemaker:
