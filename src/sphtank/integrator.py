@@ -91,6 +91,19 @@ def stable_dt(cfl, h, fmax, cmax, mumax):
     return cfl * min(dt_f, dt_cv)
 
 
+def _half_step(m, dt):
+    """The shared first stage of both two-evaluation schemes: save phi^n, predict
+    phi^{n+1/2} = phi^n + (dt/2) Phi^n (7.1 = 7.6), close the density and evaluate there."""
+    p = m.p
+    save_state(p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old, p.vy_old, p.rho_old)
+    euler_from(p.kind, 0.5 * dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
+               p.vy_old, p.rho_old, *m.rates)
+    m.move_boundaries(m.time + 0.5 * dt)
+    m.close_density()
+    m.evaluate()
+    m.add_gravity()
+
+
 class PredictorCorrector:
     """SPHysics predictor-corrector (7.1-7.3): two rate evaluations a step."""
 
@@ -98,13 +111,7 @@ class PredictorCorrector:
 
     def step(self, m, dt):
         p = m.p
-        save_state(p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old, p.vy_old, p.rho_old)
-        euler_from(p.kind, 0.5 * dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
-                   p.vy_old, p.rho_old, *m.rates)
-        m.move_boundaries(m.time + 0.5 * dt)
-        m.close_density()
-        m.evaluate()
-        m.add_gravity()
+        _half_step(m, dt)
         euler_from(p.kind, dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
                    p.vy_old, p.rho_old, *m.rates)
         m.move_boundaries(m.time + dt)
@@ -118,13 +125,7 @@ class Symplectic:
 
     def step(self, m, dt):
         p = m.p
-        save_state(p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old, p.vy_old, p.rho_old)
-        euler_from(p.kind, 0.5 * dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
-                   p.vy_old, p.rho_old, *m.rates)
-        m.move_boundaries(m.time + 0.5 * dt)
-        m.close_density()
-        m.evaluate()
-        m.add_gravity()
+        _half_step(m, dt)
         symplectic_correct(p.kind, dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
                            p.vy_old, p.rho_old, *m.rates)
         m.move_boundaries(m.time + dt)
