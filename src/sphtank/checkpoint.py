@@ -14,8 +14,6 @@ import os
 import pickle
 from pathlib import Path
 
-import numpy as np
-
 log = logging.getLogger("sphtank")
 
 MODEL_ARRAYS = ("cell_of", "cell_start", "cell_fluid", "nbr", "nbr_count", "nbr_moving",
@@ -92,4 +90,4 @@ def restore(sim, path) -> bool:
     return True
 
 
-__all__ = ["Checkpoint", "save", "restore", "np"]
+__all__ = ["Checkpoint", "save", "restore"]

@@ -246,6 +246,8 @@ def validate(doc: dict) -> dict:
         raise SceneError("invalid scene:\n  " + "\n  ".join(_describe(e) for e in errors))
     doc = _fill_defaults(copy.deepcopy(doc), sch)
     doc["water"].setdefault("x_max", doc["tank"]["length"])
+    if "absorption" in doc.get("wavemaker", {}):
+        doc["wavemaker"]["absorption"].setdefault("gauge_offset", 5 * doc["numerics"]["dx"])
     if "wavemaker" in doc and doc["water"]["x_min"] < doc["wavemaker"]["x"]:
         doc["water"]["x_min"] = doc["wavemaker"]["x"]  # the water starts at the paddle face
     doc["numerics"].setdefault("sound_speed_depth", doc["water"]["depth"])
@@ -284,7 +286,6 @@ def _check_geometry(doc: dict) -> None:
                 problems.append(str(exc))
         ab = wm.get("absorption")
         if ab is not None:
-            ab.setdefault("gauge_offset", 5 * dx)
             if wm.get("type", "piston") != "piston" or "motion_file" in wm:
                 problems.append("wavemaker.absorption: only for a piston driven by theory "
                                 "(wavemaker.type = piston, no motion_file)")

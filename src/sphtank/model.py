@@ -182,8 +182,3 @@ class Model:
         self.time += dt
         self.steps += 1
         self.last_dt = dt
-
-    # ------------------------------------------------------------------ diagnostics
-    @property
-    def pair_evaluations_per_step(self) -> int:
-        return self.scheme.evaluations

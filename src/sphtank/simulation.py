@@ -28,7 +28,6 @@ from .kernels.body import body_loads
 from .kernels.interpolate import probe_pressure, surface_elevation
 from .model import Model
 from .particles import KIND_NAMES
-from .scene import WALL_LAYERS
 
 log = logging.getLogger("sphtank")
 
@@ -422,4 +421,4 @@ def from_scene(scene, out_dir, checkpoints=False) -> Simulation:
 
 
 __all__ = ["Simulation", "TimeSeriesWriter", "SnapshotWriter", "Seconds", "Times", "Progress",
-           "InstabilityError", "from_scene", "WALL_LAYERS"]
+           "InstabilityError", "from_scene"]

@@ -165,7 +165,7 @@ def make(wm, depth, g):
     ab = wm.absorption
     if ab is None or not ab.get("enabled", False):
         return piston
-    return AbsorbingPiston(piston, wm.wave_height, depth, g, gauge_offset=ab["gauge_offset"],
+    return AbsorbingPiston(piston, depth, g, gauge_offset=ab["gauge_offset"],
                            gain=ab["gain"], drift_periods=ab["drift_periods"],
                            limit_acceleration=ab["limit_acceleration"])
 
@@ -187,7 +187,7 @@ class AbsorbingPiston:
     from the paddle's rest face.
     """
 
-    def __init__(self, piston: Piston, wave_height, depth, g, gauge_offset, gain="frequency",
+    def __init__(self, piston: Piston, depth, g, gauge_offset, gain="frequency",
                  drift_periods=4.0, limit_acceleration=2.0):
         self.piston = piston
         k = linear_waves.wavenumber(2.0 * math.pi / piston.omega, depth, g)
