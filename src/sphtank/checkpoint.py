@@ -45,6 +45,7 @@ def save(sim, path):
         "scalars": {k: getattr(m, k) for k in MODEL_SCALARS},
         "wavemaker": {k: getattr(m.wavemaker, k) for k in WAVEMAKER_STATE if hasattr(m.wavemaker, k)},
         "writers": {name: w.state() for name, w in sim.outputs.items()},
+        "bodies": m.bodies.state() if m.bodies is not None else {},
         "wall_time": sim.elapsed(),
     }
     path = Path(path)
@@ -82,6 +83,9 @@ def restore(sim, path) -> bool:
         setattr(m, k, v)
     for k, v in state["wavemaker"].items():
         setattr(m.wavemaker, k, v)
+    if m.bodies is not None:
+        m.bodies.load_state(state.get("bodies", {}))
+        m.bodies.refresh_index(m.p)
     for name, st in state["writers"].items():
         if name in sim.outputs:
             sim.outputs[name].load_state(st)

@@ -16,7 +16,10 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
+
+from . import geometry
 
 
 class SceneError(ValueError):
@@ -48,6 +51,7 @@ class Fluid:
 class BoundaryCorrection:
     form: str  # mean_hydrostatic | shepard | complement | none  (method.md 5)
     beta: float  # weight of the fluid estimate in (5.4), -
+    free_bodies: bool = False  # correct the particles of free bodies too
 
 
 @dataclass(frozen=True)
@@ -125,17 +129,50 @@ class Damping:
 @dataclass(frozen=True)
 class Body:
     name: str
-    shape: str  # rectangle
-    center: tuple  # (x, y), m
-    width: float  # m
-    height: float  # m
-    motion: str  # fixed
+    shape: str  # rectangle | polygon
+    center: tuple  # (x, y), m: rectangle centre, or origin of the polygon's vertices
+    width: float | None = None  # rectangle: m
+    height: float | None = None  # rectangle: m
+    vertices: tuple | None = None  # polygon: ((x, y), ...) relative to center, m
+    motion: str = "fixed"  # fixed | free
+    dofs: tuple = ("sway", "heave", "roll")  # free body: the degrees of freedom that move
+    mass: float | None = None  # kg per m width (filled from density when that is given)
+    inertia: float | None = None  # about the centre of gravity, kg m2 per m width
+    center_of_gravity: tuple | None = None  # (x, y), m (filled: centroid of the outline)
+    density: float | None = None  # kg/m3, homogeneous body
+
+    def outline(self, dx: float | None = None, origin=(0.0, 0.0)):
+        """Absolute vertices (n, 2), m; with dx (and the fluid lattice's origin) the
+        outline its particles represent (geometry.outline)."""
+        from .geometry import outline
+
+        return outline({"shape": self.shape, "center": self.center, "width": self.width,
+                        "height": self.height, "vertices": self.vertices}, dx, origin)
 
     @property
     def bounds(self):
         """(x_min, x_max, y_min, y_max) of the outline, m."""
-        x, y = self.center
-        return x - 0.5 * self.width, x + 0.5 * self.width, y - 0.5 * self.height, y + 0.5 * self.height
+        v = self.outline()
+        return float(v[:, 0].min()), float(v[:, 0].max()), float(v[:, 1].min()), float(v[:, 1].max())
+
+    @property
+    def is_free(self) -> bool:
+        return self.motion == "free"
+
+
+@dataclass(frozen=True)
+class Mooring:
+    name: str
+    body: str  # name of the body
+    fairlead: tuple  # (x, y) at the initial position, m
+    anchor: tuple  # (x, y), m
+    stiffness: float  # kt, N/m per m width
+    pretension: float  # T0 at the initial length, N/m (solved when given as auto)
+    damping: float = 0.0  # N s/m per m width
+
+    @property
+    def initial_length(self) -> float:
+        return math.hypot(self.anchor[0] - self.fairlead[0], self.anchor[1] - self.fairlead[1])
 
 
 @dataclass(frozen=True)
@@ -153,6 +190,7 @@ class Scene:
     wavemaker: Wavemaker | None = None
     damping: Damping | None = None
     bodies: tuple = ()
+    moorings: tuple = ()
     source: dict = field(repr=False, compare=False, default_factory=dict)  # the validated YAML, defaults filled
     raw: dict = field(repr=False, compare=False, default_factory=dict)  # the document as given
 
@@ -303,9 +341,13 @@ def _check_geometry(doc: dict) -> None:
     boxes = []
     for i, b in enumerate(doc["bodies"]):
         key = f"bodies[{i}] ({b['name']})"
-        x0, x1 = b["center"][0] - 0.5 * b["width"], b["center"][0] + 0.5 * b["width"]
-        y0, y1 = b["center"][1] - 0.5 * b["height"], b["center"][1] + 0.5 * b["height"]
-        for what, size in (("width", b["width"]), ("height", b["height"])):
+        shape_ok = _check_body_shape(b, key, problems)
+        if not shape_ok:
+            boxes.append((b["name"], None))
+            continue
+        v = geometry.outline(b)
+        x0, x1, y0, y1 = v[:, 0].min(), v[:, 0].max(), v[:, 1].min(), v[:, 1].max()
+        for what, size in (("width", x1 - x0), ("height", y1 - y0)):
             if size < 3 * dx:
                 problems.append(f"{key}.{what} = {size!r}: narrower than three particle spacings "
                                 f"(must be >= {3 * dx!r} at numerics.dx = {dx!r})")
@@ -322,9 +364,11 @@ def _check_geometry(doc: dict) -> None:
             problems.append(f"{key}: ends at x = {x1:.4g} m, inside the damping zone "
                             f"(damping.x_start = {dz['x_start']!r}); the zone must start behind the body")
         for j, (name_o, o) in enumerate(boxes):
-            if x0 < o[1] and o[0] < x1 and y0 < o[3] and o[2] < y1:
+            if o is not None and x0 < o[1] and o[0] < x1 and y0 < o[3] and o[2] < y1:
                 problems.append(f"{key}: overlaps bodies[{j}] ({name_o})")
         boxes.append((b["name"], (x0, x1, y0, y1)))
+        _fill_mass_properties(b, key, v, problems)
+    _check_moorings(doc, problems)
     out = doc["output"]
     for i, t in enumerate(out["snapshot_times"]):
         if t > doc["run"]["duration"]:
@@ -345,6 +389,123 @@ def _check_geometry(doc: dict) -> None:
             problems.append(f"{kind}: duplicate name(s) {', '.join(dup)}; names must be unique")
     if problems:
         raise SceneError("invalid scene:\n  " + "\n  ".join(problems))
+
+
+def _check_body_shape(b: dict, key: str, problems: list) -> bool:
+    """A rectangle needs width and height, a polygon vertices forming a simple outline."""
+    if b.get("shape", "rectangle") == "rectangle":
+        missing = [k for k in ("width", "height") if k not in b]
+        if missing:
+            problems.append(f"{key}: missing {' and '.join(missing)}; a rectangle needs width and height (m)")
+            return False
+        if "vertices" in b:
+            problems.append(f"{key}.vertices: only for shape = polygon (this body is a rectangle)")
+        return True
+    if "vertices" not in b:
+        problems.append(f"{key}: missing vertices; a polygon needs at least three (x, y) vertices")
+        return False
+    for k in ("width", "height"):
+        if k in b:
+            problems.append(f"{key}.{k}: only for shape = rectangle (this body is a polygon)")
+    v = np.asarray(b["vertices"], dtype=float)
+    if abs(geometry.signed_area(v)) <= 0.0 or not geometry.is_simple(v):
+        problems.append(f"{key}.vertices = {b['vertices']!r}: must outline a simple polygon "
+                        "(no crossing edges, non-zero area), in order around it")
+        return False
+    return True
+
+
+def _fill_mass_properties(b: dict, key: str, v, problems: list) -> None:
+    """A free body's mass, inertia about its centre of gravity and that centre, per unit
+    width, from its density (homogeneous) or as given; written into the document."""
+    area, centroid = geometry.area_centroid(v)
+    b.setdefault("center_of_gravity", list(centroid))
+    if b.get("motion", "fixed") != "free":
+        return
+    if "density" in b and "mass" in b:
+        problems.append(f"{key}: give density (a homogeneous body) or mass and inertia, not both")
+        return
+    if "density" in b:
+        b["mass"] = b["density"] * area
+        b["inertia"] = b["density"] * geometry.polar_moment(v, b["center_of_gravity"])
+    elif "mass" not in b:
+        problems.append(f"{key}: a free body needs its density (kg/m3) or its mass (kg/m) and inertia (kg m2/m)")
+    elif "inertia" not in b and "roll" in b.get("dofs", ("roll",)):
+        problems.append(f"{key}: inertia missing; a body free in roll needs its inertia about the "
+                        "centre of gravity (kg m2/m)")
+    else:
+        b.setdefault("inertia", 1.0)  # unused: roll is locked
+
+
+def _check_moorings(doc: dict, problems: list) -> None:
+    """Each line: a free body, a fairlead on it, an anchor in the tank; the pretensions of
+    the auto lines balance each body's net buoyancy in still water (method.md Decisions)."""
+    from . import mooring
+
+    tank, dx, depth = doc["tank"], doc["numerics"]["dx"], doc["water"]["depth"]
+    bodies = {b["name"]: b for b in doc["bodies"]}
+    free = sorted(n for n, b in bodies.items() if b.get("motion") == "free")
+    names = [ml["name"] for ml in doc["moorings"]]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        problems.append(f"moorings: duplicate name(s) {', '.join(dup)}; names must be unique")
+    ok_lines = []
+    for i, ml in enumerate(doc["moorings"]):
+        key = f"moorings[{i}] ({ml['name']})"
+        b = bodies.get(ml["body"])
+        if b is None or b.get("motion") != "free":
+            problems.append(f"{key}.body = {ml['body']!r}: must name a free body "
+                            f"({', '.join(map(repr, free)) or 'the scene has none'})")
+            continue
+        if ("anchor" in ml) == ("angle" in ml):
+            problems.append(f"{key}: give either anchor (x, y) or angle (degrees), not {'both' if 'anchor' in ml else 'neither'}")
+            continue
+        if "vertices" not in b and ("width" not in b or "height" not in b):
+            continue
+        v = geometry.outline(b, dx, (doc["water"]["x_min"], 0.0))
+        xf, yf = ml["fairlead"]
+        if not (geometry.contains(v, [xf], [yf])[0] or geometry.distance(v, [xf], [yf])[0] <= dx):
+            problems.append(f"{key}.fairlead = {ml['fairlead']!r}: not on the body {ml['body']!r}; must be "
+                            "inside its outline or within dx of it")
+            continue
+        if "angle" in ml:
+            ml["anchor"] = list(mooring.anchor_on_bed(ml["fairlead"], ml.pop("angle")))
+        xa, ya = ml["anchor"]
+        if not (0.0 <= xa <= tank["length"] and 0.0 <= ya <= tank["height"]):
+            problems.append(f"{key}.anchor = ({xa:.4g}, {ya:.4g}): outside the tank; the line is longer than the "
+                            f"geometry allows (anchors need 0 <= x <= {tank['length']!r}, 0 <= y <= {tank['height']!r})")
+            continue
+        if math.hypot(xa - xf, ya - yf) < dx:
+            problems.append(f"{key}: the line from fairlead to anchor is shorter than dx = {dx!r}")
+            continue
+        ok_lines.append(ml)
+    for name in free:
+        lines = [ml for ml in ok_lines if ml["body"] == name]
+        if not lines or not any(ml.get("pretension", "auto") == "auto" for ml in lines):
+            continue
+        b = bodies[name]
+        rho0, g = doc["fluid"]["reference_density"], doc["fluid"]["gravity"]
+        a_sub, (xb, _) = geometry.submerged(geometry.outline(b, dx, (doc["water"]["x_min"], 0.0)), depth)
+        buoyancy = rho0 * g * a_sub
+        xg = b["center_of_gravity"][0]
+        fixed = [None if ml.get("pretension", "auto") == "auto" else ml["pretension"] for ml in lines]
+        try:
+            t0, _ = mooring.solve_pretensions([ml["fairlead"] for ml in lines], [ml["anchor"] for ml in lines],
+                                              fixed, b["center_of_gravity"], buoyancy - b.get("mass", 0.0) * g,
+                                              buoyancy * (xb - xg))
+        except mooring.PretensionError as exc:
+            problems.append(f"moorings of body {name!r}: {exc}")
+            continue
+        for ml, t in zip(lines, t0):
+            ml["pretension"] = float(t)
+    for i, ml in enumerate(ok_lines):
+        t0 = ml.get("pretension", "auto")
+        if t0 == "auto":
+            continue
+        length = math.hypot(ml["anchor"][0] - ml["fairlead"][0], ml["anchor"][1] - ml["fairlead"][1])
+        if t0 / ml["stiffness"] >= length:
+            problems.append(f"moorings ({ml['name']}).pretension = {t0:.4g}: stretches the line beyond twice its rest "
+                            f"length (stiffness {ml['stiffness']:.4g} N/m, length {length:.4g} m)")
 
 
 # ----------------------------------------------------------------------------- building
@@ -372,10 +533,23 @@ def from_dict(doc: dict) -> Scene:
         wavemaker=Wavemaker(**{"stroke": None, "motion_file": None, "wave_height": None,
                                "wave_period": None, **d["wavemaker"]}) if "wavemaker" in d else None,
         damping=Damping(**d["damping"]) if "damping" in d else None,
-        bodies=tuple(Body(**{**b, "center": tuple(b["center"])}) for b in d["bodies"]),
+        bodies=tuple(_body(b) for b in d["bodies"]),
+        moorings=tuple(Mooring(**{**ml, "fairlead": tuple(ml["fairlead"]), "anchor": tuple(ml["anchor"])})
+                       for ml in d["moorings"]),
         source=d,
         raw=copy.deepcopy(doc),
     )
+
+
+def _body(b: dict) -> Body:
+    b = dict(b)
+    for key in ("center", "center_of_gravity"):
+        if b.get(key) is not None:
+            b[key] = tuple(b[key])
+    if b.get("vertices") is not None:
+        b["vertices"] = tuple(tuple(v) for v in b["vertices"])
+    b["dofs"] = tuple(b.get("dofs", ()))
+    return Body(**b)
 
 
 def load(path: str | Path, overrides: dict | None = None) -> Scene:

@@ -1,7 +1,8 @@
 """Time-stepping schemes (method.md 7.1-7.7) and the variable time step (7.8-7.11).
 
 Each scheme is a recipe over the rate evaluation ``model.evaluate()``: the whole
-step of each is readable in one method below.  The update kernels move fluid
+step of each is readable in one method below.  Free rigid bodies (bodies.py) are advanced
+by the same formulas as the fluid, on their centre of gravity and roll angle.  The update kernels move fluid
 particles only; boundary particles get their density from continuity, the
 correction of method.md 5 and the floor rho >= rho0, and their positions from
 their kinematics (fixed walls never move).
@@ -98,10 +99,14 @@ def _half_step(m, dt):
     save_state(p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old, p.vy_old, p.rho_old)
     euler_from(p.kind, 0.5 * dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
                p.vy_old, p.rho_old, *m.rates)
+    if m.bodies is not None:
+        m.bodies.save()
+        m.bodies.euler_from(0.5 * dt)
     m.move_boundaries(m.time + 0.5 * dt)
     m.close_density()
     m.evaluate()
     m.add_gravity()
+    m.accelerate_bodies()
 
 
 class PredictorCorrector:
@@ -114,6 +119,8 @@ class PredictorCorrector:
         _half_step(m, dt)
         euler_from(p.kind, dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
                    p.vy_old, p.rho_old, *m.rates)
+        if m.bodies is not None:
+            m.bodies.euler_from(dt)
         m.move_boundaries(m.time + dt)
         m.close_density()
 
@@ -128,6 +135,8 @@ class Symplectic:
         _half_step(m, dt)
         symplectic_correct(p.kind, dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
                            p.vy_old, p.rho_old, *m.rates)
+        if m.bodies is not None:
+            m.bodies.symplectic(dt)
         m.move_boundaries(m.time + dt)
         m.close_density()
 
@@ -145,6 +154,8 @@ class Verlet:
         euler = m.steps == 0 or (m.steps % self.reset_every) == 0
         verlet_update(p.kind, dt, euler, p.x, p.y, p.vx, p.vy, p.rho, p.vx_old, p.vy_old,
                       p.rho_old, *m.rates)
+        if m.bodies is not None:
+            m.bodies.verlet(dt, euler)
         m.move_boundaries(m.time + dt)
         m.close_density()
 

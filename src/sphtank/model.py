@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from . import integrator, scene as scene_fill, wavemaker
+from .bodies import RigidBodies
 from .config import Scene
 from .kernels import wendland
 from .kernels.boundary import FORMS, correct_boundary_density
@@ -19,7 +20,7 @@ from .kernels.damping import damp_velocities
 from .kernels.eos import update_pressure
 from .kernels.interpolate import surface_elevation
 from .kernels.paddle import move_flap, move_piston
-from .kernels.rates import (LIST_PAD, N_BSUM, Constants, build_neighbour_lists, pair_rates,
+from .kernels.rates import (BODY, LIST_PAD, N_BSUM, Constants, build_neighbour_lists, pair_rates,
                             step_limits)
 from .particles import Particles
 
@@ -75,6 +76,12 @@ class Model:
         self.nbr_moving = np.zeros(n, dtype=np.int64)
         self._reach2 = (2.0 * h + self.skin) ** 2
         self.form = FORMS[num.boundary_correction.form]
+        # kinds whose particles keep their continuity density (free bodies, unless asked)
+        self._uncorrected = np.zeros(BODY + len(scene.bodies), dtype=np.int64)
+        if not num.boundary_correction.free_bodies:
+            for kb, b in enumerate(scene.bodies):
+                if b.is_free:
+                    self._uncorrected[BODY + kb] = 1
         self.scheme = integrator.make(num)
         wm = scene.wavemaker
         self.wavemaker = None if wm is None else wavemaker.make(wm, scene.water.depth, fl.gravity)
@@ -83,6 +90,8 @@ class Model:
         if self._absorbing:
             self._gauge_x = np.array([wm.x + self.wavemaker.gauge_offset])
             self._gauge_eta = np.zeros(1)
+        # free bodies and their moorings: only when the scene has them
+        self.bodies = RigidBodies(scene, p) if any(b.is_free for b in scene.bodies) else None
         self.time = 0.0
         self.steps = 0
         self.sorts = 0
@@ -105,6 +114,8 @@ class Model:
                      self.cell_start, self.cell_fluid, self._order, self._counts)
         permute_rows(p.f, self._order, self._fscratch)
         permute_rows(p.i, self._order, self._iscratch)
+        if self.bodies is not None:
+            self.bodies.refresh_index(p)
         # per-particle derived arrays follow the particles
         self.eos()
         while True:
@@ -137,11 +148,19 @@ class Model:
         p, k = self.p, self.k
         bc = self.scene.numerics.boundary_correction
         correct_boundary_density(p.rho, p.y, p.kind, self.bsum, self.form, bc.beta, k.rho0, k.c0,
-                                 k.b, k.gamma, -k.gy)
+                                 k.b, k.gamma, -k.gy, self._uncorrected)
         self.eos()
 
+    def accelerate_bodies(self):
+        """Free bodies' accelerations from the rates just evaluated (6.1-6.3)."""
+        if self.bodies is not None:
+            self.bodies.accelerate(self)
+
     def move_boundaries(self, t):
-        """Prescribed boundary kinematics at time t: the paddle, if the scene has one."""
+        """Boundary kinematics at time t: the paddle, if the scene has one (prescribed),
+        and the particles of free bodies at their bodies' current state."""
+        if self.bodies is not None:
+            self.bodies.place(self.p)
         if self.wavemaker is not None:
             value, rate = self.wavemaker.motion(t)
             p = self.p
@@ -159,6 +178,9 @@ class Model:
         self.evaluate()
         fmax, cmax, mumax, _ = self.add_gravity()
         dt = integrator.stable_dt(self.scene.numerics.cfl, self.h, fmax, cmax, mumax)
+        if self.bodies is not None:
+            self.bodies.accelerate(self)
+            dt = min(dt, self.bodies.dt_limit)
         if self._absorbing:
             p, k = self.p, self.k
             surface_elevation(self._gauge_x, p.x, p.y, p.rho, p.mass, self.pressure, p.kind,

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import geometry
 from .config import Scene
 from .kernels.eos import hydrostatic_density
 from .particles import BODY, FLUID, PADDLE, WALL, Particles, concatenate
@@ -67,42 +68,57 @@ def paddle(scene: Scene):
                 kind=np.full(x.size, PADDLE))
 
 
+def represented_outline(scene: Scene, index: int):
+    """The outline a body's particles represent: a rectangle snapped to the faces of the
+    fluid lattice (round(width/dx) by round(height/dx) cells, within dx/2 of the given
+    centre), a polygon as given.  (n, 2) vertices, m."""
+    return scene.bodies[index].outline(scene.numerics.dx, (scene.water.x_min, 0.0))
+
+
+def represented_bounds(scene: Scene, index: int):
+    """(x_min, x_max, y_min, y_max) of the outline the body's particles represent, m."""
+    v = represented_outline(scene, index)
+    return float(v[:, 0].min()), float(v[:, 0].max()), float(v[:, 1].min()), float(v[:, 1].max())
+
+
+def _lattice_near(scene: Scene, v, margin):
+    """Points of the fluid lattice (cell centres x_min + (i + 1/2) dx, (j + 1/2) dx) over the
+    bounding box of outline v widened by margin."""
+    dx, ox = scene.numerics.dx, scene.water.x_min
+    i0 = int(np.floor((v[:, 0].min() - margin - ox) / dx))
+    i1 = int(np.ceil((v[:, 0].max() + margin - ox) / dx))
+    j0 = int(np.floor((v[:, 1].min() - margin) / dx))
+    j1 = int(np.ceil((v[:, 1].max() + margin) / dx))
+    gi, gj = np.meshgrid(np.arange(i0, i1), np.arange(j0, j1), indexing="xy")
+    return ox + (gi.ravel() + 0.5) * dx, (gj.ravel() + 0.5) * dx
+
+
 def body_particles(scene: Scene, index: int):
-    """Two layers of boundary particles inside a rectangular body's outline, on a lattice
-    centred on the body (the outline represented is round(width/dx) dx wide and
-    round(height/dx) dx high); kind BODY + index, m = rho0 dx^2."""
-    b = scene.bodies[index]
+    """Two layers of boundary particles inside a body's represented outline, on the fluid
+    lattice (so the fluid meets each face of a rectangle dx/2 outside it, as at the walls):
+    the lattice points inside the outline less than 2 dx from it; kind BODY + index,
+    m = rho0 dx^2."""
     dx, f, w = scene.numerics.dx, scene.fluid, scene.water
-    nx = max(3, int(round(b.width / dx)))
-    ny = max(3, int(round(b.height / dx)))
-    i, j = np.meshgrid(np.arange(nx), np.arange(ny), indexing="xy")
-    i, j = i.ravel(), j.ravel()
-    layer = np.minimum.reduce([i, nx - 1 - i, j, ny - 1 - j])
-    keep = layer < WALL_LAYERS
-    x = b.center[0] + (i[keep] - 0.5 * (nx - 1)) * dx
-    y = b.center[1] + (j[keep] - 0.5 * (ny - 1)) * dx
+    v = represented_outline(scene, index)
+    x, y = _lattice_near(scene, v, 0.0)
+    keep = geometry.contains(v, x, y) & (geometry.distance(v, x, y) < WALL_LAYERS * dx)
+    x, y = x[keep], y[keep]
     rho = np.where(y < w.depth, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
                                                     scene.eos_b, f.gamma, f.gravity), f.reference_density)
     return dict(x=x, y=y, rho=rho, mass=np.full(x.size, f.reference_density * dx**2),
                 kind=np.full(x.size, BODY + index))
 
 
-def represented_bounds(scene: Scene, index: int):
-    """(x_min, x_max, y_min, y_max) of the outline the body's particles represent, m."""
-    b = scene.bodies[index]
-    dx = scene.numerics.dx
-    hw = 0.5 * max(3, int(round(b.width / dx))) * dx
-    hh = 0.5 * max(3, int(round(b.height / dx))) * dx
-    return b.center[0] - hw, b.center[0] + hw, b.center[1] - hh, b.center[1] + hh
-
-
 def _outside_bodies(scene: Scene, x, y):
-    """Fluid lattice points at least dx/2 outside every body outline."""
+    """Fluid lattice points outside every body outline and at least dx/2 from it."""
     ok = np.ones(x.size, dtype=bool)
     half = 0.5 * scene.numerics.dx * (1.0 - 1e-9)
     for k in range(len(scene.bodies)):
-        x0, x1, y0, y1 = represented_bounds(scene, k)
-        ok &= ~((x > x0 - half) & (x < x1 + half) & (y > y0 - half) & (y < y1 + half))
+        v = represented_outline(scene, k)
+        near = np.flatnonzero((x > v[:, 0].min() - half) & (x < v[:, 0].max() + half)
+                              & (y > v[:, 1].min() - half) & (y < v[:, 1].max() + half))
+        bad = geometry.contains(v, x[near], y[near]) | (geometry.distance(v, x[near], y[near]) < half)
+        ok[near[bad]] = False
     return ok
 
 

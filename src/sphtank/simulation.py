@@ -97,7 +97,13 @@ class TimeSeriesWriter:
         self._bxc = np.array([b.center[0] for b in self.bodies], dtype=float)
         self._byc = np.array([b.center[1] for b in self.bodies], dtype=float)
         self._loads = np.zeros((len(self.bodies), 3))
+        rb = model.bodies
+        if rb is not None:  # free bodies: loads about their moving centre of gravity
+            for s_, k_ in enumerate(rb.members):
+                self._bxc[k_], self._byc[k_] = rb.q0[s_, 0], rb.q0[s_, 1]
+        self._bx0, self._by0 = self._bxc.copy(), self._byc.copy()
         self.rows = {k: [] for k in ("time", "step", "dt", "elevation", "pressure", "coverage", "loads",
+                                     "motion", "velocity", "tension",
                                      "mass", "ke", "pe", "dev", "vmax", "n_fluid")}
         self.attrs = dict(attrs or {})
 
@@ -110,6 +116,16 @@ class TimeSeriesWriter:
         if self.probes:
             probe_pressure(self.px, self.py, p.x, p.y, p.rho, p.mass, m.pressure, p.kind,
                            m.cell_start, k, k.span, self._pp, self._pw)
+        nb = len(self.bodies)
+        motion = np.zeros((nb, 3))
+        velocity = np.zeros((nb, 3))
+        rb = m.bodies
+        if rb is not None:
+            for s_, k_ in enumerate(rb.members):
+                self._bxc[k_], self._byc[k_] = rb.q[s_, 0], rb.q[s_, 1]
+                motion[k_] = rb.q[s_] - rb.q0[s_]
+                velocity[k_] = rb.v[s_]
+            rb.line_forces()  # tensions at this state
         if self.bodies:
             body_loads(p.x, p.y, m.ax, m.ay, p.mass, p.kind, self._bxc, self._byc, self._loads)
         mass, ke, pe, dev, vmax, nf = checks.fluid_diagnostics(p.x, p.y, p.vx, p.vy, p.rho, p.mass,
@@ -122,6 +138,9 @@ class TimeSeriesWriter:
         r["pressure"].append(self._pp.copy())
         r["coverage"].append(self._pw.copy())
         r["loads"].append(self._loads.copy())
+        r["motion"].append(motion)
+        r["velocity"].append(velocity)
+        r["tension"].append(rb.tension.copy() if rb is not None else np.zeros(0))
         r["mass"].append(mass)
         r["ke"].append(ke)
         r["pe"].append(pe)
@@ -151,6 +170,22 @@ class TimeSeriesWriter:
                 body_vars[name] = (("time", "body"), loads[:, :, c],
                                    {"units": units, "long_name": what + ", summed over the body's particles (6.1-6.2), "
                                     "from the rates of the step's start"})
+            motion = np.array(r["motion"]).reshape(nt, len(self.bodies), 3)
+            velocity = np.array(r["velocity"]).reshape(nt, len(self.bodies), 3)
+            for c, (name, units, what) in enumerate((
+                    ("sway", "m", "horizontal displacement of the centre of gravity from its initial position"),
+                    ("heave", "m", "vertical displacement of the centre of gravity from its initial position"),
+                    ("roll", "rad", "roll angle from the initial position, anticlockwise positive"))):
+                body_vars[name] = (("time", "body"), motion[:, :, c], {"units": units, "long_name": what + " (0 for a fixed body)"})
+            for c, (name, units, what) in enumerate((("sway_velocity", "m s-1", "horizontal velocity of the centre of gravity"),
+                                                     ("heave_velocity", "m s-1", "vertical velocity of the centre of gravity"),
+                                                     ("roll_velocity", "rad s-1", "roll rate, anticlockwise positive"))):
+                body_vars[name] = (("time", "body"), velocity[:, :, c], {"units": units, "long_name": what})
+        lines = self.model.scene.moorings
+        if lines:
+            body_vars["line_tension"] = (("time", "line"), np.array(r["tension"]).reshape(nt, len(lines)),
+                                         {"units": "N m-1", "long_name": "mooring line tension per unit width "
+                                          "(tension-only spring, T = max(0, T0 + k (l - l_initial)) + c dl/dt)"})
         ds = xr.Dataset(
             {
                 **body_vars,
@@ -177,8 +212,16 @@ class TimeSeriesWriter:
                 "probe_x": ("probe", self.px, {"units": "m", "long_name": "probe x"}),
                 "probe_y": ("probe", self.py, {"units": "m", "long_name": "probe y"}),
                 "body": ("body", [b.name for b in self.bodies], {"long_name": "rigid body"}),
-                "body_x": ("body", self._bxc, {"units": "m", "long_name": "body centre x"}),
-                "body_y": ("body", self._byc, {"units": "m", "long_name": "body centre y"}),
+                "body_x": ("body", self._bx0, {"units": "m", "long_name": "body reference point x "
+                                               "(centre of a fixed body, initial centre of gravity of a free one)"}),
+                "body_y": ("body", self._by0, {"units": "m", "long_name": "body reference point y"}),
+                "body_motion": ("body", [b.motion for b in self.bodies], {"long_name": "fixed or free"}),
+                **({"line": ("line", [ml.name for ml in lines], {"long_name": "mooring line"}),
+                    "line_body": ("line", [ml.body for ml in lines], {"long_name": "body the line holds"}),
+                    "line_pretension": ("line", [ml.pretension for ml in lines],
+                                        {"units": "N m-1", "long_name": "pretension T0 at the initial length"}),
+                    "line_stiffness": ("line", [ml.stiffness for ml in lines], {"units": "N m-2", "long_name": "kt"})}
+                   if lines else {}),
             },
         )
         ds.attrs.update(self.attrs)
@@ -324,6 +367,13 @@ class Simulation:
                f"{where}: {what}")
         raise InstabilityError(msg, m.time, m.steps, pid, qty)
 
+    def _check_bodies(self):
+        m = self.model
+        what = m.bodies.problem(m.scene.tank)
+        if what is not None:
+            msg = f"run unstable at t = {m.time:.6f} s, step {m.steps} (dt = {m.last_dt:.3e} s): {what}"
+            raise InstabilityError(msg, m.time, m.steps, -1, "body state")
+
     def _next_output_time(self) -> float:
         t = self.model.time
         nxt = self.stop_time
@@ -371,6 +421,8 @@ class Simulation:
                 if abs(m.time - t_next) < 1e-9 * max(1.0, t_next):
                     m.time = t_next  # land exactly on output times
                 self._check()
+                if m.bodies is not None:
+                    self._check_bodies()
                 self._fire()
                 if prog is not None and prog(self):
                     self._flush()

@@ -8,7 +8,7 @@ from sphtank.theory import mei_black
 
 
 def test_compare_recovers_the_theory_from_a_synthetic_record(load_case):
-    scene = load_case("fixed_box", numerics={"dx": 0.01})  # the 0.63 x 0.15 box exactly
+    scene = load_case("fixed_box", numerics={"dx": 0.005})  # the 0.63 x 0.15 box exactly (no particles built)
     body, d = scene.bodies[0], scene.water.depth
     a, T, rho, g = 0.018, 1.0, 1000.0, 9.81
     th = mei_black.solve(d, body.width, T, draft=0.075, n_modes=80, amplitude=a)

@@ -40,7 +40,7 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
                              amplitude=a_i)
     omega = 2.0 * np.pi / T
     k = two.wavenumber
-    t_ref = (k * body.center[0] + two.incident_phase) / omega  # incident crest at the box centre
+    t_ref = (k * 0.5 * (x0 + x1) + two.incident_phase) / omega  # incident crest at the (represented) box centre
     rows = []
     # a probe on the nominal outline maps to the same place on the represented one
     sx = (x1 - x0) / body.width

@@ -10,7 +10,7 @@ SHEPARD_MIN = 0.05  # (5.5): below this kernel coverage the continuity density i
 
 
 @njit(cache=True, parallel=True)
-def correct_boundary_density(rho, y, kind, bsum, form, beta, rho0, c0, b, gamma, g):
+def correct_boundary_density(rho, y, kind, bsum, form, beta, rho0, c0, b, gamma, g, uncorrected):
     """Blend each boundary particle's continuity density with the fluid estimate,
     rho_b <- (1 - beta) rho_b + beta rho*   (5.4), then floor rho_b >= rho0 (section 4).
 
@@ -18,7 +18,10 @@ def correct_boundary_density(rho, y, kind, bsum, form, beta, rho0, c0, b, gamma,
         rho* = (1/N) sum_F rho_j + rho0 g (ybar_F - y_b) / c0^2
     form 2, shepard (5.2-5.3): rho* = EoS^-1( sum_F (p_j + rho_j g.(r_b - r_j)) W V_j / sum_F W V_j )
     form 3, complement (5.6): rho* = sum_F m_j W + rho0 (1 - sum_F V_j W)
-    A boundary particle with no fluid neighbour keeps its continuity density.
+    A boundary particle with no fluid neighbour keeps its continuity density, and so does
+    one whose kind k has uncorrected[k] != 0 (the particles of free bodies, by default:
+    the blend makes their pressure follow the fluid instead of their own compression, and
+    a free body's heave on the compressible water then gains energy; README).
     """
     inv_c2 = 1.0 / (c0 * c0)
     for i in prange(rho.shape[0]):
@@ -26,7 +29,7 @@ def correct_boundary_density(rho, y, kind, bsum, form, beta, rho0, c0, b, gamma,
             continue
         r = rho[i]
         nf = bsum[B_COUNT, i]
-        if form != 0 and nf > 0.0:
+        if form != 0 and nf > 0.0 and uncorrected[kind[i]] == 0:
             if form == 1:
                 rs = bsum[B_RHO, i] / nf + rho0 * g * (bsum[B_Y, i] / nf - y[i]) * inv_c2
                 r = (1.0 - beta) * r + beta * rs

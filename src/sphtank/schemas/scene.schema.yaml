@@ -66,6 +66,13 @@ properties:
           form: {enum: [mean_hydrostatic, shepard, complement, none], default: mean_hydrostatic,
                  description: "mean_hydrostatic = reading (B) 5.7; shepard = 5.2-5.3; complement = reading (A) 5.6"}
           beta: {type: number, minimum: 0, maximum: 1, default: 0.8, description: "weight of the fluid estimate (5.4)"}
+          free_bodies:
+            type: boolean
+            default: false
+            description: >-
+              apply the correction to the particles of free bodies too (ASSUMPTION, measured: with
+              it a free box's heave on the compressible water gains energy at alpha = 0.01; without,
+              they keep their continuity density and the floor rho0)
       cells_per_support: {type: integer, enum: [1, 2], default: 2,
                           description: "neighbour cells per kernel support 2h (1: cells 2h, 3x3 scan; 2: cells h, 5x5 scan)"}
       density_bound: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1,
@@ -129,18 +136,72 @@ properties:
   bodies:
     type: array
     default: []
-    description: rigid bodies of two layers of boundary particles inside their outline
+    description: rigid bodies of two layers of boundary particles inside their outline (method.md 4, 6)
     items:
       type: object
       additionalProperties: false
-      required: [name, center, width, height]
+      required: [name, center]
       properties:
         name: {type: string}
-        shape: {enum: [rectangle], default: rectangle}
-        center: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "centre (x, y), m"}
-        width: {type: number, exclusiveMinimum: 0, description: "length along x, m"}
-        height: {type: number, exclusiveMinimum: 0, description: "height along y, m"}
-        motion: {enum: [fixed], default: fixed, description: "fixed (free and moored bodies: the floating-body issue)"}
+        shape: {enum: [rectangle, polygon], default: rectangle,
+                description: "rectangle (width, height) or polygon (vertices)"}
+        center: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+                 description: "(x, y), m: the rectangle's centre, or the origin of a polygon's vertices"}
+        width: {type: number, exclusiveMinimum: 0, description: "rectangle: length along x, m"}
+        height: {type: number, exclusiveMinimum: 0, description: "rectangle: height along y, m"}
+        vertices:
+          type: array
+          minItems: 3
+          items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+          description: "polygon: vertices (x, y) relative to center, m, in order around the outline"
+        motion: {enum: [fixed, free], default: fixed,
+                 description: "fixed, or free in the degrees of freedom `dofs` (with or without moorings)"}
+        dofs:
+          type: array
+          items: {enum: [sway, heave, roll]}
+          uniqueItems: true
+          default: [sway, heave, roll]
+          description: "free body: the degrees of freedom that move (the others are locked)"
+        density: {type: number, exclusiveMinimum: 0,
+                  description: "homogeneous body: density, kg/m3 (mass and inertia from the outline, per m width)"}
+        mass: {type: number, exclusiveMinimum: 0, description: "mass per unit width, kg/m (instead of density)"}
+        inertia: {type: number, exclusiveMinimum: 0,
+                  description: "moment of inertia about the centre of gravity per unit width, kg m2/m (with mass)"}
+        center_of_gravity: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+                            description: "(x, y), m; default: the centroid of the outline"}
+  moorings:
+    type: array
+    default: []
+    description: >-
+      mooring lines: each a tension-only linear spring from a fairlead on a body to a fixed
+      anchor, T = max(0, T0 + k (l - l_initial)) + c dl/dt when taut (method.md Decisions)
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, body, fairlead, stiffness]
+      properties:
+        name: {type: string}
+        body: {type: string, description: "name of a free body"}
+        fairlead: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+                   description: "(x, y) of the attachment point at the initial position, m"}
+        anchor: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+                 description: "(x, y) of the fixed anchor, m (or give angle)"}
+        angle:
+          type: number
+          exclusiveMinimum: 0
+          exclusiveMaximum: 180
+          description: >-
+            instead of anchor: the line runs from the fairlead down to the bed at this
+            angle from the +x axis measured clockwise, degrees (120: down to seaward at 60
+            degrees from the bed; 60: down to leeward)
+        stiffness: {type: number, exclusiveMinimum: 0, description: "kt, N/m per m width"}
+        pretension:
+          oneOf: [{enum: [auto]}, {type: number, minimum: 0}]
+          default: auto
+          description: >-
+            T0 at the initial length, N/m; auto: the pretensions of all auto lines of
+            the body balance its weight, buoyancy and buoyancy moment in still water
+        damping: {type: number, minimum: 0, default: 0.0, description: "linear line damping c, N s/m per m width"}
   probes:
     type: array
     default: []

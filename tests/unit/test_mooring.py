@@ -1,0 +1,83 @@
+"""Mooring lines (tension-only springs), their pretensions, and body geometry."""
+import math
+
+import numpy as np
+import pytest
+
+from sphtank import geometry, mooring
+
+RHO0, G = 1000.0, 9.81
+
+
+def test_slack_line_carries_no_tension():
+    # shorter than its rest length l_initial - T0/k: slack, whatever its damping or rate
+    l_i, t0, k = 0.4, 100.0, 1e6
+    rest = l_i - t0 / k
+    t = mooring.tension([rest - 1e-3, rest - 1e-6, 0.1], [5.0, -5.0, 0.0], l_i, t0, k, damping=50.0)
+    assert np.all(t == 0.0)
+
+
+def test_taut_line_is_hookean():
+    l_i, t0, k = 0.4, 100.0, 1e6
+    dl = np.array([-5e-5, 0.0, 1e-4, 1e-3])
+    t = mooring.tension(l_i + dl, 0.0, l_i, t0, k)
+    assert np.allclose(t, t0 + k * dl, rtol=1e-12)
+    # slope = stiffness
+    assert np.allclose(np.diff(t) / np.diff(dl), k, rtol=1e-9)
+    # damping adds c dl/dt while taut
+    assert mooring.tension(l_i, 0.2, l_i, t0, k, damping=30.0) == pytest.approx(t0 + 6.0, rel=1e-12)
+
+
+def test_anchor_on_bed_at_sixty_degrees():
+    xa, ya = mooring.anchor_on_bed((2.75, 0.348), 120.0)
+    assert ya == 0.0
+    assert math.degrees(math.atan2(0.348, 2.75 - xa)) == pytest.approx(60.0, abs=1e-9)
+    xb, _ = mooring.anchor_on_bed((3.15, 0.348), 60.0)
+    assert xb - 3.15 == pytest.approx(2.75 - xa, rel=1e-12)
+
+
+def test_pretensions_balance_net_buoyancy_of_sixty_degree_lines():
+    # case 2 body: 0.40 m x 0.15 m, 42 kg/m, centroid (2.95, 0.423), d = 0.6: fully submerged
+    v = geometry.rectangle((2.95, 0.423), 0.40, 0.15)
+    area, (xb, yb) = geometry.submerged(v, 0.6)
+    buoyancy, weight = RHO0 * G * area, 42.0 * G
+    fair = [(2.75, 0.348), (3.15, 0.348)]
+    anch = [mooring.anchor_on_bed(fair[0], 120.0), mooring.anchor_on_bed(fair[1], 60.0)]
+    t0, residual = mooring.solve_pretensions(fair, anch, [None, None], (2.95, 0.423),
+                                             buoyancy - weight, buoyancy * (xb - 2.95))
+    # the lines' pull balances the net buoyancy: forces and moment to 1e-9 relative
+    e = np.array(anch) - np.array(fair)
+    e /= np.linalg.norm(e, axis=1)[:, None]
+    f = (t0[:, None] * e).sum(axis=0)
+    assert abs(f[0]) < 1e-9 * buoyancy
+    assert abs(f[1] + (buoyancy - weight)) < 1e-9 * buoyancy
+    assert np.max(np.abs(residual)) < 1e-9 * buoyancy
+    # and each is (B - W) / (2 sin 60)
+    assert t0 == pytest.approx([(buoyancy - weight) / (2 * math.sin(math.radians(60)))] * 2, rel=1e-9)
+
+
+def test_pretensions_that_cannot_balance_are_refused():
+    # two horizontal lines cannot hold a net buoyancy
+    with pytest.raises(mooring.PretensionError, match="cannot hold the body"):
+        mooring.solve_pretensions([(1.0, 0.4), (1.4, 0.4)], [(0.5, 0.4), (1.9, 0.4)], [None, None],
+                                  (1.2, 0.4), 100.0, 0.0)
+    # a line would have to push (negative tension): buoyancy below weight with lines to the bed
+    with pytest.raises(mooring.PretensionError):
+        mooring.solve_pretensions([(1.0, 0.3), (1.4, 0.3)], [(0.8, 0.0), (1.6, 0.0)], [None, None],
+                                  (1.2, 0.4), -50.0, 0.0)
+
+
+def test_polygon_properties():
+    v = geometry.rectangle((1.0, 0.5), 0.4, 0.15)
+    area, c = geometry.area_centroid(v)
+    assert area == pytest.approx(0.06, rel=1e-12) and c == pytest.approx((1.0, 0.5), abs=1e-12)
+    # homogeneous box: I = M (B^2 + D^2) / 12 (6.6); Table 3: 42 kg -> 0.64 kg m2
+    assert 700 * geometry.polar_moment(v, c) == pytest.approx(42 * (0.16 + 0.0225) / 12, rel=1e-12)
+    assert 700 * geometry.polar_moment(v, c) == pytest.approx(0.64, abs=0.005)
+    # half under water
+    a_sub, (xs, ys) = geometry.submerged(v, 0.5)
+    assert a_sub == pytest.approx(0.03, rel=1e-12) and ys == pytest.approx(0.5 - 0.0375, abs=1e-12)
+    tri = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    assert geometry.contains(tri, [0.2, 0.8], [0.2, 0.8]).tolist() == [True, False]
+    assert geometry.distance(tri, [0.2], [-0.1])[0] == pytest.approx(0.1, abs=1e-12)
+    assert not geometry.is_simple(np.array([[0, 0], [1, 1], [1, 0], [0, 1]], dtype=float))
