@@ -140,6 +140,7 @@ class Body:
     inertia: float | None = None  # about the centre of gravity, kg m2 per m width
     center_of_gravity: tuple | None = None  # (x, y), m (filled: centroid of the outline)
     density: float | None = None  # kg/m3, homogeneous body
+    shift: tuple = (0.0, 0.0)  # m: a free body's move onto the fluid lattice (<= dx/2), CoG and fairleads included
 
     def outline(self, dx: float | None = None, origin=(0.0, 0.0)):
         """Absolute vertices (n, 2), m; with dx (and the fluid lattice's origin) the
@@ -368,6 +369,17 @@ def _check_geometry(doc: dict) -> None:
                 problems.append(f"{key}: overlaps bodies[{j}] ({name_o})")
         boxes.append((b["name"], (x0, x1, y0, y1)))
         _fill_mass_properties(b, key, v, problems)
+        # the particles represent the outline snapped to the fluid lattice (geometry.outline):
+        # a free body's centre of gravity and fairleads move with it, by at most dx/2
+        rep = geometry.outline(b, dx, (water["x_min"], 0.0))
+        shift = (0.5 * (rep[:, 0].min() + rep[:, 0].max()) - 0.5 * (x0 + x1),
+                 0.5 * (rep[:, 1].min() + rep[:, 1].max()) - 0.5 * (y0 + y1))
+        b["shift"] = [float(shift[0]), float(shift[1])] if b.get("motion") == "free" else [0.0, 0.0]
+        b["center_of_gravity"] = [b["center_of_gravity"][0] + b["shift"][0],
+                                  b["center_of_gravity"][1] + b["shift"][1]]
+        for ml in doc["moorings"]:
+            if ml.get("body") == b["name"] and "fairlead" in ml:
+                ml["fairlead"] = [ml["fairlead"][0] + b["shift"][0], ml["fairlead"][1] + b["shift"][1]]
     _check_moorings(doc, problems)
     out = doc["output"]
     for i, t in enumerate(out["snapshot_times"]):
@@ -543,7 +555,7 @@ def from_dict(doc: dict) -> Scene:
 
 def _body(b: dict) -> Body:
     b = dict(b)
-    for key in ("center", "center_of_gravity"):
+    for key in ("center", "center_of_gravity", "shift"):
         if b.get(key) is not None:
             b[key] = tuple(b[key])
     if b.get("vertices") is not None:

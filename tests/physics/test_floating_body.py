@@ -1,0 +1,89 @@
+"""Free and moored bodies in still water (method.md 6): Archimedes, equilibrium of the
+lines, and the heave natural period against linear theory (theory/radiation.py)."""
+import math
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from sphtank import config, simulation
+from sphtank.scene import represented_bounds
+from sphtank.theory import radiation
+
+from conftest import CASES
+
+RHO0, G, DEPTH, DX = 1000.0, 9.81, 0.6, 0.02
+
+
+def _run(tmp, length, duration, bodies, moorings=(), numerics=None, every=0.02):
+    scene = config.load(CASES / "still_water.yaml", {
+        "tank": {"length": length}, "numerics": {"dx": DX, **(numerics or {})},
+        "run": {"duration": duration}, "output": {"snapshot_times": [], "every": every},
+        "probes": [], "gauges": [], "bodies": list(bodies), "moorings": list(moorings)})
+    simulation.from_scene(scene, tmp).run()
+    return scene, xr.open_dataset(tmp / "run.nc", engine="netcdf4")
+
+
+@pytest.fixture(scope="module")
+def floating(tmp_path_factory):
+    # a homogeneous box of density 700, 0.40 m x 0.15 m, released 5 mm above its draft
+    box = {"name": "box", "center": [1.2, 0.58], "width": 0.40, "height": 0.15, "motion": "free",
+           "density": 700.0}
+    return _run(tmp_path_factory.mktemp("floating"), 2.4, 10.0, [box])
+
+
+def test_free_box_settles_at_the_archimedes_draft(floating):
+    # measured at dx = 0.02: bottom at 0.4960 m against 0.4950 m (0.05 dx), last 2 s
+    scene, run = floating
+    b = scene.bodies[0]
+    x0, x1, y0, _ = represented_bounds(scene, 0)
+    draft = b.mass / (RHO0 * (x1 - x0))  # Archimedes, for the width the particles represent
+    last = run.time >= run.time[-1] - 2.0
+    bottom = y0 + float(run.heave.isel(body=0).where(last, drop=True).mean())
+    assert abs(bottom - (DEPTH - draft)) < 0.3 * DX
+
+
+def test_free_box_stays_upright(floating):
+    _, run = floating
+    assert float(np.abs(run["roll"].isel(body=0)).max()) < 0.01
+    assert float(np.abs(run.sway.isel(body=0)).max()) < 0.5 * DX
+
+
+def test_moored_submerged_box_holds_still(tmp_path):
+    # case 2's body and lines (peng2013.yaml) in still water; delta-SPH 0.1 as in that case
+    doc = config.load(CASES / "peng2013.yaml").raw
+    scene, run = _run(tmp_path, 6.0, 5.0, doc["bodies"], doc["moorings"], {"density_diffusion": 0.1})
+    moved = np.hypot(run.sway.isel(body=0), run.heave.isel(body=0))
+    assert float(moved.max()) < 1e-3  # m; measured 0.2 mm
+    # the pretensions balance the net buoyancy of the outline the particles represent
+    x0, x1, y0, y1 = represented_bounds(scene, 0)
+    net = RHO0 * G * (x1 - x0) * (y1 - y0) - scene.bodies[0].mass * G
+    t0 = run.line_pretension.values
+    assert t0 == pytest.approx([net / (2 * math.sin(math.radians(60)))] * 2, rel=1e-9)
+    # tensions, averaged over 0.5 s (five periods 4 d / c0 of the acoustic ringing, which
+    # swings them by +-27 % at dx = 0.02), stay within 2 % of the pretensions (measured 1.5 %)
+    tension = run.line_tension.values[1:]
+    n = int(round(0.5 / 0.02))
+    means = np.array([tension[i:i + n].mean(axis=0) for i in range(0, len(tension) - n + 1, n)])
+    assert np.abs(means / t0 - 1.0).max() < 0.02
+
+
+def test_heave_decay_period_is_linear_theorys(tmp_path):
+    # released 25 mm above its draft in a 6 m tank: the radiated waves are back after ~2.5 s
+    box = {"name": "box", "center": [3.0, 0.60], "width": 0.40, "height": 0.15, "motion": "free",
+           "density": 700.0}
+    scene, run = _run(tmp_path, 6.0, 2.2, [box], every=0.01)
+    t = run.time.values
+    h = run.heave.isel(body=0).values
+    # the first two troughs, refined by a parabola through each minimum's neighbours
+    troughs = [i for i in range(1, len(h) - 1) if h[i] < h[i - 1] and h[i] <= h[i + 1] and t[i] > 0.2]
+    times = []
+    for i in troughs[:2]:
+        a, b, c = h[i - 1], h[i], h[i + 1]
+        times.append(t[i] + 0.5 * (t[1] - t[0]) * (a - c) / (a - 2 * b + c))
+    period = times[1] - times[0]
+    x0, x1, _, _ = represented_bounds(scene, 0)
+    theory = radiation.heave_natural_period(DEPTH, x1 - x0, scene.bodies[0].mass / (RHO0 * (x1 - x0)),
+                                            scene.bodies[0].mass)
+    # measured at dx = 0.02: 1.00 s against 0.997 s
+    assert abs(period / theory - 1.0) < 0.10
