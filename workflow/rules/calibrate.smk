@@ -7,7 +7,7 @@ rule calibrate_waves:
         "results/{profile}/calibration/{wave}.json",
     params:
         wave=lambda w: config["waves"][w.wave],
-        x_target=config["calibration"]["x_target"],
+        x_target=lambda w: config["waves"][w.wave].get("x_target", config["calibration"]["x_target"]),
         numerics=lambda w: config["profiles"][w.profile].get("numerics", {}),
         solver=SOLVER_HASH,
     log:

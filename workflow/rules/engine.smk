@@ -1,8 +1,17 @@
 # Scenes of a profile and their runs.
 
+def case_inputs(w):
+    """The base scene, and the calibration whose stroke a structure case uses."""
+    out = {"base": f"config/cases/{w.case}.yaml"}
+    wave = config.get("calibrated_cases", {}).get(w.case)
+    if wave is not None:
+        out["calibration"] = f"results/{w.profile}/calibration/{wave}.json"
+    return out
+
+
 rule write_case:
     input:
-        base="config/cases/{case}.yaml",
+        unpack(case_inputs),
     output:
         "results/{profile}/cases/{case}/case.yaml",
     params:

@@ -26,6 +26,7 @@ properties:
       properties:
         period: {type: number, exclusiveMinimum: 0}
         height: {type: number, exclusiveMinimum: 0}
+        x_target: {type: number, exclusiveMinimum: 0, description: "x where H must match, m (default calibration.x_target)"}
   calibration:
     type: object
     additionalProperties: false
@@ -33,6 +34,16 @@ properties:
     properties:
       base: {type: string, description: "empty-tank scene under config/cases/"}
       x_target: {type: number, exclusiveMinimum: 0, description: "x where H must match, m"}
+  calibrated_cases:
+    type: object
+    description: structure case -> wave of `waves` whose calibrated stroke its paddle uses
+    additionalProperties: {type: string}
+  case2:
+    type: object
+    additionalProperties: false
+    required: [window]
+    properties:
+      window: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "steady window, s"}
   fixed_box:
     type: object
     additionalProperties: false
