@@ -10,6 +10,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/engine.smk"
 include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/validate.smk"
+include: "workflow/rules/case2.smk"
 
 
 rule all:
@@ -17,3 +18,7 @@ rule all:
         expand("results/{profile}/cases/{case}/run.nc", profile=PROFILE, case=config["engine_cases"]),
         f"results/{PROFILE}/tables/fixed_box_pressure.csv",
         f"results/{PROFILE}/figures/fig03_fixed_box_pressure.png",
+        f"results/{PROFILE}/tables/case2_rmse.csv",
+        expand("results/{profile}/figures/{fig}.png", profile=PROFILE,
+               fig=["fig06_case2_elevations", "fig07_case2_spectra", "fig08_case2_motions",
+                    "fig09_case2_tensions"]),

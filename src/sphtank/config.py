@@ -290,12 +290,15 @@ def validate(doc: dict) -> dict:
     if "wavemaker" in doc and doc["water"]["x_min"] < doc["wavemaker"]["x"]:
         doc["water"]["x_min"] = doc["wavemaker"]["x"]  # the water starts at the paddle face
     doc["numerics"].setdefault("sound_speed_depth", doc["water"]["depth"])
-    _check_geometry(doc)
+    doc["_derived"] = _check_geometry(doc)
     return doc
 
 
-def _check_geometry(doc: dict) -> None:
-    """Checks that need more than one key: the scene must fit in its tank."""
+def _check_geometry(doc: dict) -> dict:
+    """Checks that need more than one key: the scene must fit in its tank.  Returns the
+    bodies and moorings with their derived values (mass and inertia from a density, the
+    centre of gravity, the move onto the lattice, anchors from angles, pretensions),
+    kept apart from the document so that a written scene reloads to the same scene."""
     problems = []
     tank, water, num = doc["tank"], doc["water"], doc["numerics"]
     length, height, dx = tank["length"], tank["height"], num["dx"]
@@ -340,7 +343,8 @@ def _check_geometry(doc: dict) -> None:
     if dz is not None and dz["x_start"] >= length:
         problems.append(f"damping.x_start = {dz['x_start']!r}: must be < tank.length = {length!r}")
     boxes = []
-    for i, b in enumerate(doc["bodies"]):
+    derived = {"bodies": copy.deepcopy(doc["bodies"]), "moorings": copy.deepcopy(doc["moorings"])}
+    for i, b in enumerate(derived["bodies"]):
         key = f"bodies[{i}] ({b['name']})"
         shape_ok = _check_body_shape(b, key, problems)
         if not shape_ok:
@@ -377,10 +381,10 @@ def _check_geometry(doc: dict) -> None:
         b["shift"] = [float(shift[0]), float(shift[1])] if b.get("motion") == "free" else [0.0, 0.0]
         b["center_of_gravity"] = [b["center_of_gravity"][0] + b["shift"][0],
                                   b["center_of_gravity"][1] + b["shift"][1]]
-        for ml in doc["moorings"]:
+        for ml in derived["moorings"]:
             if ml.get("body") == b["name"] and "fairlead" in ml:
                 ml["fairlead"] = [ml["fairlead"][0] + b["shift"][0], ml["fairlead"][1] + b["shift"][1]]
-    _check_moorings(doc, problems)
+    _check_moorings(doc, derived, problems)
     out = doc["output"]
     for i, t in enumerate(out["snapshot_times"]):
         if t > doc["run"]["duration"]:
@@ -401,6 +405,7 @@ def _check_geometry(doc: dict) -> None:
             problems.append(f"{kind}: duplicate name(s) {', '.join(dup)}; names must be unique")
     if problems:
         raise SceneError("invalid scene:\n  " + "\n  ".join(problems))
+    return derived
 
 
 def _check_body_shape(b: dict, key: str, problems: list) -> bool:
@@ -449,20 +454,20 @@ def _fill_mass_properties(b: dict, key: str, v, problems: list) -> None:
         b.setdefault("inertia", 1.0)  # unused: roll is locked
 
 
-def _check_moorings(doc: dict, problems: list) -> None:
+def _check_moorings(doc: dict, derived: dict, problems: list) -> None:
     """Each line: a free body, a fairlead on it, an anchor in the tank; the pretensions of
     the auto lines balance each body's net buoyancy in still water (method.md Decisions)."""
     from . import mooring
 
     tank, dx, depth = doc["tank"], doc["numerics"]["dx"], doc["water"]["depth"]
-    bodies = {b["name"]: b for b in doc["bodies"]}
+    bodies = {b["name"]: b for b in derived["bodies"]}
     free = sorted(n for n, b in bodies.items() if b.get("motion") == "free")
-    names = [ml["name"] for ml in doc["moorings"]]
+    names = [ml["name"] for ml in derived["moorings"]]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
         problems.append(f"moorings: duplicate name(s) {', '.join(dup)}; names must be unique")
     ok_lines = []
-    for i, ml in enumerate(doc["moorings"]):
+    for i, ml in enumerate(derived["moorings"]):
         key = f"moorings[{i}] ({ml['name']})"
         b = bodies.get(ml["body"])
         if b is None or b.get("motion") != "free":
@@ -524,6 +529,7 @@ def _check_moorings(doc: dict, problems: list) -> None:
 def from_dict(doc: dict) -> Scene:
     """Validate a scene document and build the frozen Scene."""
     d = validate(doc)
+    derived = d.pop("_derived")
     out = d["output"]
     times = set(float(t) for t in out["snapshot_times"])
     if "snapshot_every" in out:
@@ -545,9 +551,9 @@ def from_dict(doc: dict) -> Scene:
         wavemaker=Wavemaker(**{"stroke": None, "motion_file": None, "wave_height": None,
                                "wave_period": None, **d["wavemaker"]}) if "wavemaker" in d else None,
         damping=Damping(**d["damping"]) if "damping" in d else None,
-        bodies=tuple(_body(b) for b in d["bodies"]),
+        bodies=tuple(_body(b) for b in derived["bodies"]),
         moorings=tuple(Mooring(**{**ml, "fairlead": tuple(ml["fairlead"]), "anchor": tuple(ml["anchor"])})
-                       for ml in d["moorings"]),
+                       for ml in derived["moorings"]),
         source=d,
         raw=copy.deepcopy(doc),
     )

@@ -81,3 +81,22 @@ def test_polygon_properties():
     assert geometry.contains(tri, [0.2, 0.8], [0.2, 0.8]).tolist() == [True, False]
     assert geometry.distance(tri, [0.2], [-0.1])[0] == pytest.approx(0.1, abs=1e-12)
     assert not geometry.is_simple(np.array([[0, 0], [1, 1], [1, 0], [0, 1]], dtype=float))
+
+
+def test_a_written_scene_reloads_to_the_same_scene(load_case):
+    # derived values (mass from density, the move onto the lattice, anchors from angles,
+    # pretensions) stay out of the document: a case.yaml written by the workflow reloads
+    # without applying them twice
+    import yaml
+
+    from sphtank import config
+
+    for name in ("peng2013",):
+        s = load_case(name)
+        again = config.from_dict(yaml.safe_load(s.to_yaml()))
+        assert again.bodies == s.bodies and again.moorings == s.moorings and again.hash() == s.hash()
+    s = load_case("still_water", bodies=[{"name": "b", "center": [3.0, 0.57], "width": 0.4, "height": 0.15,
+                                          "motion": "free", "density": 700.0}])
+    again = config.from_dict(yaml.safe_load(s.to_yaml()))
+    assert again.bodies == s.bodies
+    assert s.bodies[0].mass == pytest.approx(42.0) and s.bodies[0].inertia == pytest.approx(0.63875)

@@ -1,0 +1,88 @@
+# Validation case 2 (Peng et al. 2013, the moored submerged box): the RMSE table (the
+# paper's Table 2) and Figs. 6-9.  The experimental series, when a user has them, go in
+# config/reference/peng2013/series.csv (format: sphtank.analysis.case2); without it the
+# table's RMSE column is NaN, "experimental series not available".
+from pathlib import Path
+
+CASE2_REFERENCE = Path(workflow.basedir) / "config" / "reference" / "peng2013"
+
+
+def case2_inputs(w):
+    """The case's run and scene, and the experimental series when present."""
+    out = {"run": f"results/{w.profile}/cases/peng2013/run.nc",
+           "case": f"results/{w.profile}/cases/peng2013/case.yaml"}
+    series = CASE2_REFERENCE / "series.csv"
+    if series.is_file():
+        out["reference"] = str(series)
+    return out
+
+
+rule table_case2_rmse:
+    input:
+        unpack(case2_inputs),
+    output:
+        csv="results/{profile}/tables/case2_rmse.csv",
+        md="results/{profile}/tables/case2_rmse.md",
+    params:
+        window=config["case2"]["window"],
+        reference_dir=str(CASE2_REFERENCE),
+    log:
+        "results/{profile}/logs/table_case2_rmse.log",
+    script:
+        "../scripts/table_case2_rmse.py"
+
+
+rule fig06_case2_elevations:
+    input:
+        unpack(case2_inputs),
+    output:
+        "results/{profile}/figures/fig06_case2_elevations.png",
+    params:
+        window=config["case2"]["window"],
+        reference_dir=str(CASE2_REFERENCE),
+    log:
+        "results/{profile}/logs/fig06_case2_elevations.log",
+    script:
+        "../scripts/fig06_case2_elevations.py"
+
+
+rule fig07_case2_spectra:
+    input:
+        unpack(case2_inputs),
+    output:
+        "results/{profile}/figures/fig07_case2_spectra.png",
+    params:
+        window=config["case2"]["window"],
+        reference_dir=str(CASE2_REFERENCE),
+    log:
+        "results/{profile}/logs/fig07_case2_spectra.log",
+    script:
+        "../scripts/fig07_case2_spectra.py"
+
+
+rule fig08_case2_motions:
+    input:
+        unpack(case2_inputs),
+    output:
+        "results/{profile}/figures/fig08_case2_motions.png",
+    params:
+        window=config["case2"]["window"],
+        reference_dir=str(CASE2_REFERENCE),
+    log:
+        "results/{profile}/logs/fig08_case2_motions.log",
+    script:
+        "../scripts/fig08_case2_motions.py"
+
+
+rule fig09_case2_tensions:
+    input:
+        unpack(case2_inputs),
+    output:
+        "results/{profile}/figures/fig09_case2_tensions.png",
+    params:
+        window=config["case2"]["window"],
+        reference_dir=str(CASE2_REFERENCE),
+    log:
+        "results/{profile}/logs/fig09_case2_tensions.log",
+    script:
+        "../scripts/fig09_case2_tensions.py"
