@@ -68,6 +68,17 @@ def cmd_check(args):
     print(f"  particles: {c['total']} (fluid {c['fluid']}, wall {c['wall']}, paddle {c['paddle']}, body {c['body']})")
     print(f"  dx = {scene.numerics.dx} m, h = {scene.numerics.h:.4g} m, c0 = {scene.c0:.4g} m/s, "
           f"B = {scene.eos_b:.4g} Pa, integrator {scene.numerics.integrator}")
+    for b in scene.bodies:
+        if b.is_free:
+            print(f"  body {b.name}: free in {', '.join(b.dofs) or 'nothing'}; mass {b.mass:.4g} kg/m, "
+                  f"inertia {b.inertia:.4g} kg m2/m, centre of gravity ({b.center_of_gravity[0]:.4f}, "
+                  f"{b.center_of_gravity[1]:.4f}) m (moved {b.shift[0]:+.4f}, {b.shift[1]:+.4f} m onto the lattice)")
+        else:
+            print(f"  body {b.name}: fixed")
+    for ml in scene.moorings:
+        print(f"  line {ml.name} ({ml.body}): fairlead ({ml.fairlead[0]:.4f}, {ml.fairlead[1]:.4f}) m, anchor "
+              f"({ml.anchor[0]:.4f}, {ml.anchor[1]:.4f}) m, length {ml.initial_length:.4f} m, "
+              f"kt {ml.stiffness:.4g} N/m, pretension {ml.pretension:.4g} N/m")
     print(f"  first dt = {dt:.4e} s; about {steps:.0f} steps for {scene.run.duration} s")
     print(f"  {per_step * 1e3:.2f} ms per step on {threads} thread(s) -> estimated wall time "
           f"{steps * per_step:.0f} s (+ {compile_s:.1f} s start-up)")
