@@ -1,0 +1,64 @@
+"""A free box in small regular waves (H/L = 0.02), held by soft horizontal springs through
+its centre of gravity: heave and roll RAO against linear theory (theory/radiation.py)."""
+import numpy as np
+import pytest
+import xarray as xr
+
+from sphtank import config, simulation
+from sphtank.analysis.harmonics import harmonic
+from sphtank.analysis.reflection import goda_suzuki
+from sphtank.scene import represented_bounds
+from sphtank.theory import linear_waves, radiation
+
+from conftest import CASES
+
+DEPTH, X_BODY, K_SPRING = 0.6, 3.0, 20.0  # m, m, N/m per line
+
+
+def _box_in_waves(tmp, period):
+    L = float(linear_waves.wavelength(period, DEPTH))
+    cg = float(linear_waves.group_speed(period, DEPTH))
+    steady = 2 * period + (X_BODY - 0.2) / cg + 2 * period  # ramp, travel, two more periods
+    duration = round(steady + 4 * period, 2)
+    zone = round(X_BODY + 0.6, 2)
+    length = round(zone + 1.0 * L, 2)
+    scene = config.load(CASES / "wave_tank.yaml", {
+        "tank": {"length": length}, "numerics": {"dx": 0.02, "density_diffusion": 0.1},
+        "wavemaker": {"wave_height": round(0.02 * L, 4), "wave_period": period},
+        "damping": {"x_start": zone, "length": round(length - zone, 2)},
+        "run": {"duration": duration}, "output": {"every": 0.02, "snapshot_times": []},
+        "gauges": [{"name": "U1", "x": 1.0}, {"name": "U2", "x": round(1.0 + L / 4, 3)}],
+        "bodies": [{"name": "box", "center": [X_BODY, 0.57], "width": 0.40, "height": 0.15,
+                    "motion": "free", "density": 700.0}],
+        "moorings": [{"name": "sea", "body": "box", "fairlead": [X_BODY, 0.57], "anchor": [X_BODY - 1.0, 0.57],
+                      "stiffness": K_SPRING, "pretension": 10.0},
+                     {"name": "lee", "body": "box", "fairlead": [X_BODY, 0.57], "anchor": [X_BODY + 1.0, 0.57],
+                      "stiffness": K_SPRING, "pretension": 10.0}]})
+    simulation.from_scene(scene, tmp).run()
+    run = xr.open_dataset(tmp / "run.nc", engine="netcdf4")
+    t = run.time.values
+    window = (steady, duration)
+    waves = goda_suzuki(t, run.elevation.sel(gauge="U1").values, run.elevation.sel(gauge="U2").values,
+                        1.0, 1.0 + L / 4, period, DEPTH, window=window)
+    a = waves.incident_amplitude
+    x0, x1, y0, y1 = represented_bounds(scene, 0)
+    b = scene.bodies[0]
+    draft = b.mass / (1000.0 * (x1 - x0))
+    theory = radiation.response(DEPTH, x1 - x0, draft, period, b.mass, b.inertia,
+                                -draft + 0.5 * (y1 - y0), stiffness=np.diag([2 * K_SPRING, 0.0, 0.0]))
+    sph = {m: harmonic(t, run[m].sel(body="box").values, period, window=window).amplitude[0] / a
+           for m in ("sway", "heave", "roll")}
+    return sph, theory
+
+
+@pytest.mark.parametrize("period", [1.8, 2.0])
+def test_heave_and_roll_raos_are_linear_theorys(tmp_path, period):
+    # measured at dx = 0.02: T = 1.8 s: heave 0.958, roll 0.928, sway 0.986 of theory.  Nearer the
+    # coupled sway-roll resonance (about 1 s) linear potential theory, without the viscous roll
+    # damping of the sharp corners, overestimates roll: at T = 1.4 s heave is 0.885 and roll
+    # 0.832 of theory (outside 15 %), so the test periods are 1.8 s and 2.0 s.
+    sph, theory = _box_in_waves(tmp_path, period)
+    print(f"T = {period} s: heave {sph['heave']:.3f} (theory {abs(theory.heave):.3f}), roll {sph['roll']:.3f} "
+          f"(theory {abs(theory.roll):.3f}), sway {sph['sway']:.3f} (theory {abs(theory.sway):.3f})")
+    assert sph["heave"] == pytest.approx(abs(theory.heave), rel=0.15)
+    assert sph["roll"] == pytest.approx(abs(theory.roll), rel=0.15)
