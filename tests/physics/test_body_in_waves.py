@@ -53,7 +53,8 @@ def _box_in_waves(tmp, period):
 
 @pytest.mark.parametrize("period", [1.8, 2.0])
 def test_heave_and_roll_raos_are_linear_theorys(tmp_path, period):
-    # measured at dx = 0.02: T = 1.8 s: heave 0.958, roll 0.928, sway 0.986 of theory.  Nearer the
+    # measured at dx = 0.02: T = 1.8 s: heave 0.958, roll 0.928, sway 0.986 of theory; T = 2.0 s:
+    # heave 0.975, roll 0.961, sway 0.989.  Nearer the
     # coupled sway-roll resonance (about 1 s) linear potential theory, without the viscous roll
     # damping of the sharp corners, overestimates roll: at T = 1.4 s heave is 0.885 and roll
     # 0.832 of theory (outside 15 %), so the test periods are 1.8 s and 2.0 s.
