@@ -40,10 +40,11 @@ rule fig06_case2_elevations:
     params:
         window=config["case2"]["window"],
         reference_dir=str(CASE2_REFERENCE),
+        figure="fig06_case2_elevations",
     log:
         "results/{profile}/logs/fig06_case2_elevations.log",
     script:
-        "../scripts/fig06_case2_elevations.py"
+        "../scripts/fig_case2.py"
 
 
 rule fig07_case2_spectra:
@@ -54,10 +55,11 @@ rule fig07_case2_spectra:
     params:
         window=config["case2"]["window"],
         reference_dir=str(CASE2_REFERENCE),
+        figure="fig07_case2_spectra",
     log:
         "results/{profile}/logs/fig07_case2_spectra.log",
     script:
-        "../scripts/fig07_case2_spectra.py"
+        "../scripts/fig_case2.py"
 
 
 rule fig08_case2_motions:
@@ -68,10 +70,11 @@ rule fig08_case2_motions:
     params:
         window=config["case2"]["window"],
         reference_dir=str(CASE2_REFERENCE),
+        figure="fig08_case2_motions",
     log:
         "results/{profile}/logs/fig08_case2_motions.log",
     script:
-        "../scripts/fig08_case2_motions.py"
+        "../scripts/fig_case2.py"
 
 
 rule fig09_case2_tensions:
@@ -82,7 +85,8 @@ rule fig09_case2_tensions:
     params:
         window=config["case2"]["window"],
         reference_dir=str(CASE2_REFERENCE),
+        figure="fig09_case2_tensions",
     log:
         "results/{profile}/logs/fig09_case2_tensions.log",
     script:
-        "../scripts/fig09_case2_tensions.py"
+        "../scripts/fig_case2.py"

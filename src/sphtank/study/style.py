@@ -17,3 +17,33 @@ def source_line(run, what="") -> str:
 
 def footer(fig, text):
     fig.text(0.01, 0.005, text, fontsize=7, color="0.35", ha="left", va="bottom")
+
+
+def save_png(fig, path, dpi=120):
+    """Write a figure through a temporary name and rename it when complete."""
+    import os
+    from pathlib import Path
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        fig.savefig(tmp, dpi=dpi, format="png")
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+    return path
+
+
+def finish(fig, run, what, path):
+    """Provenance footer (wrapped when long), layout, atomic PNG, close."""
+    import textwrap
+
+    import matplotlib.pyplot as plt
+
+    text = textwrap.fill(source_line(run, what), 170)
+    footer(fig, text)
+    fig.tight_layout(rect=(0, 0.02 + 0.018 * text.count("\n"), 1, 0.97))
+    save_png(fig, path)
+    plt.close(fig)

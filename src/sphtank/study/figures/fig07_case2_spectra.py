@@ -2,10 +2,6 @@
 case 2 (Peng et al. 2013) over the analysis window, first and second harmonic marked."""
 from __future__ import annotations
 
-import os
-import textwrap
-from pathlib import Path
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -13,22 +9,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ...analysis.case2 import NO_REFERENCE, amplitude_spectrum, analysis_window, sph_series  # noqa: E402
-from ..style import footer, source_line  # noqa: E402
+from ..style import finish  # noqa: E402
 
 GAUGES = ("W3", "W4")
-
-
-def _save(fig, path, dpi=120):
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        fig.savefig(tmp, dpi=dpi, format="png")
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return path
 
 
 def _reference_spectrum(reference, name, window, period):
@@ -93,9 +76,5 @@ def make(run, scene, window, path, reference=None, f_max_harmonics=4.5):
                  f"T = {T:g} s, H = {H:g} m, bin width {df:.3g} Hz", fontsize=10)
     what = f"window {used[0]:g}-{used[1]:g} s ({round((used[1] - used[0]) / T)} periods); " \
         "paper: Ren et al., Fig. 7; " + (reference.describe(short=True) if reference is not None else NO_REFERENCE)
-    text = textwrap.fill(source_line(run, what), 170)  # a long experiment path wraps
-    footer(fig, text)
-    fig.tight_layout(rect=(0, 0.02 + 0.018 * text.count("\n"), 1, 0.97))
-    _save(fig, path)
-    plt.close(fig)
+    finish(fig, run, what, path)
     return out

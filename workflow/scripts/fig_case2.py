@@ -1,13 +1,15 @@
-"""fig09_case2_tensions: case 2 seaward and leeward line tensions, SPH (and the experiment when given) -> PNG."""
+"""fig_case2: one of the case-2 figures (params.figure names its module under
+sphtank.study.figures), SPH and the experiment when config/reference/peng2013 has it -> PNG."""
+import importlib
 import logging
 
 import xarray as xr
 
 from sphtank import config
 from sphtank.analysis.case2 import read_reference
-from sphtank.study.figures.fig09_case2_tensions import make
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+make = importlib.import_module(f"sphtank.study.figures.{snakemake.params.figure}").make
 reference = read_reference(snakemake.params.reference_dir)  # None when it holds no series.csv
 logging.info(reference.describe() if reference is not None else "experimental series not available")
 with xr.open_dataset(snakemake.input.run, engine="netcdf4") as run:
