@@ -14,9 +14,13 @@ import yaml
 from sphtank import output
 
 
-def _scene_file(tmp_path, load_case):
+def _scene_file(tmp_path, load_case, moored=False):
+    extra = {}
+    if moored:  # case 2's free body on its two lines: the body's state is checkpointed too
+        case2 = load_case("peng2013").raw
+        extra = {"bodies": case2["bodies"], "moorings": case2["moorings"]}
     scene = load_case("still_water", numerics={"dx": 0.04}, run={"duration": 3.0},
-                      output={"every": 0.02, "snapshot_times": [1.0, 3.0], "checkpoint_every": 0.25})
+                      output={"every": 0.02, "snapshot_times": [1.0, 3.0], "checkpoint_every": 0.25}, **extra)
     path = tmp_path / "scene.yaml"
     path.write_text(yaml.safe_dump(scene.raw))
     return path
@@ -27,8 +31,9 @@ def _run(scene, out, env):
                              "--quiet"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
 
 
-def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, load_case):
-    scene = _scene_file(tmp_path, load_case)
+@pytest.mark.parametrize("moored", [False, True], ids=["still_water", "moored_body"])
+def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, load_case, moored):
+    scene = _scene_file(tmp_path, load_case, moored)
     env = {**os.environ, "NUMBA_NUM_THREADS": "1"}
     ref = _run(scene, tmp_path / "ref", env)
     assert ref.wait(timeout=600) == 0, ref.stderr.read().decode()
