@@ -41,15 +41,15 @@ output:
 # fluid-only Shepard interpolation at the surface point, so a wet surface point has a
 # kernel coverage of about 1/2 and a dry one (probes 1 and 9 in troughs) reads 0.
 probes:
-  - {name: P1, x: 2.200, y: 0.600}
-  - {name: P2, x: 2.200, y: 0.562}
-  - {name: P3, x: 2.200, y: 0.525}
-  - {name: P4, x: 2.357, y: 0.525}
-  - {name: P5, x: 2.515, y: 0.525}
-  - {name: P6, x: 2.673, y: 0.525}
-  - {name: P7, x: 2.830, y: 0.525}
-  - {name: P8, x: 2.830, y: 0.562}
-  - {name: P9, x: 2.830, y: 0.600}
+  - {name: P1, x: 2.200, y: 0.600, body: box}
+  - {name: P2, x: 2.200, y: 0.562, body: box}
+  - {name: P3, x: 2.200, y: 0.525, body: box}
+  - {name: P4, x: 2.357, y: 0.525, body: box}
+  - {name: P5, x: 2.515, y: 0.525, body: box}
+  - {name: P6, x: 2.673, y: 0.525, body: box}
+  - {name: P7, x: 2.830, y: 0.525, body: box}
+  - {name: P8, x: 2.830, y: 0.562, body: box}
+  - {name: P9, x: 2.830, y: 0.600, body: box}
 gauges:
   - {name: U1, x: 1.000}   # upstream pair a quarter wavelength apart (Goda & Suzuki)
   - {name: U2, x: 1.385}

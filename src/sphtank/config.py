@@ -93,8 +93,9 @@ class Output:
 @dataclass(frozen=True)
 class Probe:
     name: str
-    x: float  # m
+    x: float  # m (for a probe on a body: on the outline its particles represent)
     y: float  # m
+    body: str | None = None  # the body whose surface the probe sits on
 
 
 @dataclass(frozen=True)
@@ -390,6 +391,21 @@ def _check_geometry(doc: dict) -> dict:
         if t > doc["run"]["duration"]:
             problems.append(f"output.snapshot_times[{i}] = {t!r}: must be <= run.duration = "
                             f"{doc['run']['duration']!r}")
+    derived["probes"] = copy.deepcopy(doc["probes"])
+    outlines = {b["name"]: b for b in derived["bodies"]}
+    for i, p in enumerate(derived["probes"]):
+        b = outlines.get(p.get("body", ""), None)
+        if "body" in p and b is None:
+            problems.append(f"probes[{i}] ({p['name']}).body = {p['body']!r}: no such body "
+                            f"({', '.join(map(repr, outlines)) or 'the scene has none'})")
+        elif b is not None and b.get("shape", "rectangle") == "rectangle" and "width" in b and "height" in b:
+            # the point keeps its place relative to the rectangle its particles represent
+            nom = geometry.outline(b)
+            rep = geometry.outline(b, dx, (water["x_min"], 0.0))
+            for axis, key in ((0, "x"), (1, "y")):
+                lo, hi = nom[:, axis].min(), nom[:, axis].max()
+                rlo, rhi = rep[:, axis].min(), rep[:, axis].max()
+                p[key] = float(rlo + (p[key] - lo) * (rhi - rlo) / (hi - lo))
     for i, p in enumerate(doc["probes"]):
         if not (0.0 <= p["x"] <= length and 0.0 <= p["y"] <= height):
             problems.append(f"probes[{i}] ({p['name']}) at ({p['x']!r}, {p['y']!r}): outside the tank; "
@@ -546,7 +562,7 @@ def from_dict(doc: dict) -> Scene:
         run=Run(duration=d["run"]["duration"], max_steps=d["run"].get("max_steps")),
         output=Output(every=out["every"], snapshot_times=tuple(sorted(times)),
                       progress_every=out["progress_every"], checkpoint_every=out["checkpoint_every"]),
-        probes=tuple(Probe(**p) for p in d["probes"]),
+        probes=tuple(Probe(**p) for p in derived["probes"]),
         gauges=tuple(Gauge(**g) for g in d["gauges"]),
         wavemaker=Wavemaker(**{"stroke": None, "motion_file": None, "wave_height": None,
                                "wave_period": None, **d["wavemaker"]}) if "wavemaker" in d else None,

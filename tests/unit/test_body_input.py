@@ -67,3 +67,13 @@ def test_polygon_body_is_filled_and_cleared_by_its_outline(load_case):
     # no fluid inside, none closer than dx/2 to the outline
     assert not geometry.contains(v, p.x[fluid], p.y[fluid]).any()
     assert geometry.distance(v, p.x[fluid], p.y[fluid]).min() >= 0.5 * 0.02 * (1 - 1e-9)
+
+
+def test_probe_on_a_body_follows_the_represented_outline(load_case):
+    # Table 1's probe 7 at the box's lee corner (nominal 2.830, 0.525): at dx = 0.02 the box
+    # its particles represent is 0.64 m x 0.16 m from x = 2.20 m, so the probe sits at its corner
+    s = load_case("fixed_box", numerics={"dx": 0.02})
+    p7 = next(p for p in s.probes if p.name == "P7")
+    assert (p7.x, p7.y) == pytest.approx((2.84, 0.52), abs=1e-9)
+    with pytest.raises(config.SceneError, match=r"probes\[0\] \(p\).body = 'hull': no such body"):
+        load_case("still_water", probes=[{"name": "p", "x": 3.0, "y": 0.3, "body": "hull"}])

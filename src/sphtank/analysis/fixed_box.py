@@ -35,25 +35,25 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
     a_i = two.incident_amplitude
     trans = harmonic(t, run.elevation.sel(gauge=downstream).values, T, window=window)
     # the outline the particles represent (at dx = 0.02 the 0.63 x 0.15 box is 0.64 x 0.16)
-    x0, x1, y0, _ = represented_bounds(scene, 0)
+    x0, x1, y0, y1 = represented_bounds(scene, 0)
     theory = mei_black.solve(depth, x1 - x0, T, draft=depth - y0, n_modes=n_modes, rho=rho, g=g,
                              amplitude=a_i)
     omega = 2.0 * np.pi / T
     k = two.wavenumber
     t_ref = (k * 0.5 * (x0 + x1) + two.incident_phase) / omega  # incident crest at the (represented) box centre
     rows = []
-    # a probe on the nominal outline maps to the same place on the represented one
+    to_theory = _theory_coordinates(scene)
     sx = (x1 - x0) / body.width
-    sy = (depth - y0) / (depth - (body.center[1] - 0.5 * body.height))
     for name, px, py in zip(run.probe.values, run.probe_x.values, run.probe_y.values):
         p = run.pressure.sel(probe=name).values - rho * g * (depth - py)
         fit = harmonic(t, p, T, window=window)
-        p_hat = complex(theory.pressure(sx * (px - body.center[0]), sy * (py - depth)))
+        xt, yt = to_theory(str(name), px, py)
+        p_hat = complex(theory.pressure(xt, yt))
         phase_theory = (omega * t_ref + np.angle(p_hat)) % (2 * np.pi)
         dphi = (fit.phase[0] - phase_theory + np.pi) % (2 * np.pi) - np.pi
         cov = run.coverage.sel(probe=name).where((run.time >= window[0]) & (run.time <= window[1]),
                                                  drop=True).values
-        rows.append({"probe": str(name), "x_rel_m": px - body.center[0], "y_rel_m": py - depth,
+        rows.append({"probe": str(name), "x_rel_m": xt / sx, "y_rel_m": yt * body.height / (y1 - y0),
                      "sph_amplitude_Pa": fit.amplitude[0], "theory_amplitude_Pa": abs(p_hat),
                      "ratio": fit.amplitude[0] / abs(p_hat), "phase_error_rad": dphi,
                      "second_harmonic_Pa": fit.amplitude[1],
@@ -88,9 +88,27 @@ def theory_series(run, scene, window, t):
     th = mei_black.solve(depth, x1 - x0, scene.wavemaker.wave_period, draft=depth - y0, n_modes=80,
                          rho=scene.fluid.reference_density, g=scene.fluid.gravity,
                          amplitude=waves["amplitude_m"])
+    to_theory = _theory_coordinates(scene)
+    out = []
+    for name, px, py in zip(run.probe.values, run.probe_x.values, run.probe_y.values):
+        out.append(th.pressure_series(*to_theory(str(name), px, py), t - waves["t_ref_s"]))
+    return out
+
+
+def _theory_coordinates(scene):
+    """(name, x, y) of a probe in run.nc -> its point relative to the theory's box (centred
+    at x = 0, still water at y = 0), which is the box the particles represent.  A probe on
+    the body (scene probe with body) already sits on that outline; an older probe on the
+    nominal outline is mapped onto it by scaling about the nominal centre and the SWL."""
+    body, depth = scene.bodies[0], scene.water.depth
+    x0, x1, y0, _ = represented_bounds(scene, 0)
+    attached = {p.name for p in scene.probes if p.body == body.name}
     sx = (x1 - x0) / body.width
     sy = (depth - y0) / (depth - (body.center[1] - 0.5 * body.height))
-    out = []
-    for px, py in zip(run.probe_x.values, run.probe_y.values):
-        out.append(th.pressure_series(sx * (px - body.center[0]), sy * (py - depth), t - waves["t_ref_s"]))
-    return out
+
+    def convert(name, px, py):
+        if name in attached:
+            return px - 0.5 * (x0 + x1), py - depth
+        return sx * (px - body.center[0]), sy * (py - depth)
+
+    return convert

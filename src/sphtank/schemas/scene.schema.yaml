@@ -214,6 +214,11 @@ properties:
         name: {type: string}
         x: {type: number, description: "m"}
         y: {type: number, description: "m"}
+        body:
+          type: string
+          description: >-
+            a rectangle body whose surface the probe sits on: the point keeps its place
+            relative to the outline the particles represent (scaled about it)
   gauges:
     type: array
     default: []
