@@ -21,6 +21,7 @@ numerics:
   boundary_correction:
     form: mean_hydrostatic
     beta: 0.8
+    free_bodies: false
   cells_per_support: 2
   density_bound: 0.1
   sound_speed_depth: 0.6
@@ -37,6 +38,7 @@ wavemaker:
     drift_periods: 4.0
     limit_acceleration: 2.0
     gauge_offset: 0.1
+  stroke: 0.02478041227951695
   hinge_height: 0.0
   phase: 0.0
 damping:
@@ -52,6 +54,10 @@ bodies:
   height: 0.15
   motion: fixed
   shape: rectangle
+  dofs:
+  - sway
+  - heave
+  - roll
 run:
   duration: 20.0
 output:
@@ -63,30 +69,39 @@ probes:
 - name: P1
   x: 2.2
   y: 0.6
+  body: box
 - name: P2
   x: 2.2
   y: 0.562
+  body: box
 - name: P3
   x: 2.2
   y: 0.525
+  body: box
 - name: P4
   x: 2.357
   y: 0.525
+  body: box
 - name: P5
   x: 2.515
   y: 0.525
+  body: box
 - name: P6
   x: 2.673
   y: 0.525
+  body: box
 - name: P7
   x: 2.83
   y: 0.525
+  body: box
 - name: P8
   x: 2.83
   y: 0.562
+  body: box
 - name: P9
   x: 2.83
   y: 0.6
+  body: box
 gauges:
 - name: U1
   x: 1.0
@@ -100,3 +115,4 @@ fluid:
   reference_density: 1000.0
   gravity: 9.81
   gamma: 7.0
+moorings: []
