@@ -50,7 +50,7 @@ from typing import NamedTuple
 import numpy as np
 import pandas as pd
 
-from .harmonics import harmonic
+from .harmonics import clip_to_record, harmonic
 
 ROOT = Path(__file__).resolve().parents[3]
 REFERENCE_DIR = ROOT / "config" / "reference" / "peng2013"
@@ -435,14 +435,7 @@ def amplitude_spectrum(t, x, window=None, period=None):
     dt = float(np.median(np.diff(t)))
     if not dt > 0:
         raise ValueError("t must be increasing")
-    record = (float(t[0]), float(t[-1]) + dt)
-    if window is None:
-        t0, t1 = record
-    else:
-        t0, t1 = (float(v) for v in window)
-        if not t1 > t0:
-            raise ValueError(f"window end must be after its start (got {window!r})")
-        t0, t1 = max(t0, record[0]), min(t1, record[1])
+    t0, t1 = clip_to_record(float(t[0]), float(t[-1]), dt, window)
     if period:
         n_periods = int(np.floor((t1 - t0) / float(period) + 1e-9))
         if n_periods < 1:

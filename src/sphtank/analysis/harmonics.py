@@ -58,20 +58,24 @@ class HarmonicFit:
         return out
 
 
+def clip_to_record(t_first, t_last, dt, window):
+    """The window (t0, t1), or the whole record, clipped to the record [t_first, t_last + dt]."""
+    record = (t_first, t_last + dt)
+    if window is None:
+        return record
+    t0, t1 = (float(v) for v in window)
+    if not t1 > t0:
+        raise ValueError(f"window end must be after its start (got {window!r})")
+    return max(t0, record[0]), min(t1, record[1])
+
+
 def _trimmed_window(t, period, window):
     """Whole-period window [t0, t0 + N T) inside the requested one (see harmonic)."""
     finite_t = t[np.isfinite(t)]
     if finite_t.size < 2:
         raise ValueError("the record has fewer than two valid time samples")
     dt = float(np.median(np.diff(np.sort(finite_t))))
-    record = (float(finite_t.min()), float(finite_t.max()) + dt)
-    if window is None:
-        t0, t1 = record
-    else:
-        t0, t1 = (float(v) for v in window)
-        if not t1 > t0:
-            raise ValueError(f"window end must be after its start (got {window!r})")
-        t0, t1 = max(t0, record[0]), min(t1, record[1])
+    t0, t1 = clip_to_record(float(finite_t.min()), float(finite_t.max()), dt, window)
     n_periods = int(np.floor((t1 - t0) / period + 1e-9))
     if n_periods < 1:
         raise ValueError(
