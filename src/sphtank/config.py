@@ -537,8 +537,8 @@ def _check_moorings(doc: dict, derived: dict, problems: list) -> None:
             continue
         length = math.hypot(ml["anchor"][0] - ml["fairlead"][0], ml["anchor"][1] - ml["fairlead"][1])
         if t0 / ml["stiffness"] >= length:
-            problems.append(f"moorings ({ml['name']}).pretension = {t0:.4g}: stretches the line beyond twice its rest "
-                            f"length (stiffness {ml['stiffness']:.4g} N/m, length {length:.4g} m)")
+            problems.append(f"moorings ({ml['name']}).pretension = {t0:.4g}: leaves the line no rest length "
+                            f"(T0 / stiffness >= its length {length:.4g} m at stiffness {ml['stiffness']:.4g} N/m)")
 
 
 # ----------------------------------------------------------------------------- building

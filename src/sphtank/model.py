@@ -179,7 +179,7 @@ class Model:
         fmax, cmax, mumax, _ = self.add_gravity()
         dt = integrator.stable_dt(self.scene.numerics.cfl, self.h, fmax, cmax, mumax)
         if self.bodies is not None:
-            self.bodies.accelerate(self)
+            self.accelerate_bodies()
             dt = min(dt, self.bodies.dt_limit)
         if self._absorbing:
             p, k = self.p, self.k
