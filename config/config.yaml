@@ -28,6 +28,8 @@ calibration:
   base: wave_tank    # empty-tank scene under config/cases/ (piston at 0.2 m)
   x_target: 2.95     # m: the body's centroid in case 2 (NOTES.md); assumed for the study too
                      # (a wave's own x_target replaces it)
+  first_guess_from: quick   # start from the quick profile's stroke where it exists (fewer runs;
+                            # the result is still converged at the profile's own dx)
 
 # structure cases whose paddle stroke comes from a calibration: case -> wave above
 calibrated_cases:

@@ -34,6 +34,7 @@ properties:
     properties:
       base: {type: string, description: "empty-tank scene under config/cases/"}
       x_target: {type: number, exclusiveMinimum: 0, description: "x where H must match, m"}
+      first_guess_from: {type: string, description: "profile whose calibrated stroke is the first guess (saves runs)"}
   calibrated_cases:
     type: object
     description: structure case -> wave of `waves` whose calibrated stroke its paddle uses

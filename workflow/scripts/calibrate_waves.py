@@ -7,6 +7,7 @@ from pathlib import Path
 import numba
 import yaml
 
+from sphtank import config
 from sphtank.calibration import calibrate, calibration_scene
 
 numba.set_num_threads(min(snakemake.threads, numba.config.NUMBA_NUM_THREADS))
@@ -15,6 +16,16 @@ wave = snakemake.params.wave
 scene = calibration_scene(yaml.safe_load(Path(snakemake.input.base).read_text()), wave["period"],
                           wave["height"], snakemake.params.x_target, snakemake.params.numerics,
                           name=snakemake.wildcards.wave)
+# First guess: the stroke a coarser profile already calibrated for this wave (config
+# calibration.first_guess_from), else Biesel's.  It only saves runs: the loop still
+# converges to within the tolerance at this profile's resolution.
+guess = snakemake.params.first_guess_from
+if guess and guess != snakemake.wildcards.profile:
+    coarse = Path("results") / guess / "calibration" / f"{snakemake.wildcards.wave}.json"
+    if coarse.exists():
+        stroke = json.loads(coarse.read_text())["stroke_m"]
+        scene = config.replace(scene, wavemaker={"stroke": stroke})
+        logging.info(f"first guess: stroke {stroke:.5f} m from {coarse}")
 work = Path(snakemake.output[0]).with_suffix("")
 result = calibrate(scene, snakemake.params.x_target, out_dir=work)
 shutil.move(work / "calibration.json", snakemake.output[0])
