@@ -11,6 +11,7 @@ include: "workflow/rules/engine.smk"
 include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/validate.smk"
 include: "workflow/rules/case2.smk"
+include: "workflow/rules/study.smk"
 
 
 rule all:
@@ -22,3 +23,4 @@ rule all:
         expand("results/{profile}/figures/{fig}.png", profile=PROFILE,
                fig=["fig06_case2_elevations", "fig07_case2_spectra", "fig08_case2_motions",
                     "fig09_case2_tensions"]),
+        rules.study.input,

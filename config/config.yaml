@@ -28,6 +28,7 @@ calibration:
   base: wave_tank    # empty-tank scene under config/cases/ (piston at 0.2 m)
   x_target: 2.95     # m: the body's centroid in case 2 (NOTES.md); assumed for the study too
                      # (a wave's own x_target replaces it)
+  skip_profiles: [smoke]    # smoke: Biesel's stroke, no calibration runs (a plumbing test)
   first_guess_from: quick   # start from the quick profile's stroke where it exists (fewer runs;
                             # the result is still converged at the profile's own dx)
 
@@ -44,3 +45,39 @@ fixed_box:
 # validation case 2 (peng2013): steady periods of the RMSE table and the spectra (s)
 case2:
   window: [8.0, 20.0]
+
+# The parameter study (paper Sec. 5, NOTES.md).  Every case is generated from these lists
+# (sphtank.study.cases); a case two studies share (lf 0.63 m, T 1.0 s, d1 10 cm, 700 kg/m3,
+# floating) runs once.  Lengths in m, periods in s, densities in kg/m3.
+study:
+  base: study_body          # config/cases/study_body.yaml
+  body_height: 0.15         # m (paper)
+  mooring_stiffness: 1.0e+6 # N/m per line (paper), lines at the bottom corners, 60 deg from the bed
+  # Layout, scaled with the wavelength L (paper: W1, W2 at 1.27 L and 0.78 L seaward of the
+  # seaward face; W3, W4 at 0.78 L and 1.07 L leeward of the leeward face):
+  gauges_seaward: {W1: 1.27, Wm: 1.0, W2: 0.78}   # Wm: ASSUMPTION, a third seaward gauge
+                                                  # for the three-gauge separation
+  gauges_leeward: {W3: 0.78, W4: 1.07}
+  paddle_to_W1: 0.6         # m: ASSUMPTION, as in case 2 (W1 0.6 m from the piston)
+  W4_to_damping: 0.6        # m: ASSUMPTION, as in case 2
+  damping_length: 1.5       # in L (paper: about 1.5 L)
+  steady_periods: 6         # whole steady periods at every gauge after the transients
+  snapshot_periods_before_end: 2   # Figs. 13, 16: snapshots at t0 + k T/4, t0 = end - 2 T
+  studies:
+    immersion:              # Tables 4-6, Figs. 10-11: lf 0.63 m, T 1.0 s, 700 kg/m3
+      d1: [-0.02, 0.0, 0.02, 0.05, 0.10, 0.15]   # m, negative: top face above the SWL
+      structure: [floating, fixed]
+      body_length: 0.63
+      wave_period: 1.0
+      density: 700
+    length:                 # Figs. 12-13: (lf m, T s); d1 10 cm, 700 kg/m3, floating
+      pairs: [[0.40, 2.0], [0.40, 1.0], [0.58, 1.0], [0.63, 1.0], [0.77, 1.0], [0.80, 1.0], [0.63, 0.8]]
+      d1: 0.10
+      density: 700
+      snapshots: true
+    density:                # Figs. 14-17: lf 0.63 m, T 1.0 s, d1 10 cm, floating
+      density: [400, 550, 700]
+      body_length: 0.63
+      wave_period: 1.0
+      d1: 0.10
+      snapshots: true

@@ -20,3 +20,37 @@ def solver_hash():
 
 
 SOLVER_HASH = solver_hash()
+
+
+# The parameter study's cases, generated from config["study"] (sphtank.study.cases).
+import yaml as _yaml
+from sphtank.config import merge as _merge
+from sphtank.study import cases as _study
+
+STUDY = config.get("study")
+STUDY_CASES = _study.study_cases(STUDY) if STUDY else {}
+STUDY_MEMBERS = _study.study_members(STUDY) if STUDY else {}
+STUDY_BASE = f"config/cases/{STUDY['base']}.yaml" if STUDY else None
+
+
+def case_overrides(w):
+    """Scene overrides of a case: the study's layout for a study case, then the profile's."""
+    profile = config["profiles"][w.profile]
+    if w.case not in STUDY_CASES:
+        return profile
+    base = _yaml.safe_load(Path(STUDY_BASE).read_text())
+    dx = profile.get("numerics", {}).get("dx")
+    case = STUDY_CASES[w.case]
+    out = _merge(_study.scene_overrides(case, STUDY, base, dx=dx), profile)
+    if case.snapshots:
+        out = _merge(out, {"output": {"snapshot_times": list(
+            _study.snapshot_times(case, out["run"]["duration"], STUDY))}})
+    return out
+
+
+def case_wave(case):
+    """The calibrated wave (a key of config waves) whose stroke a case's paddle uses, or None."""
+    if case in STUDY_CASES:
+        base = _yaml.safe_load(Path(STUDY_BASE).read_text())
+        return _study.wave_name(STUDY_CASES[case], config["waves"], base["wavemaker"]["wave_height"])
+    return config.get("calibrated_cases", {}).get(case)

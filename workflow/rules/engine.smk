@@ -2,8 +2,8 @@
 
 def case_inputs(w):
     """The base scene, and the calibration whose stroke a structure case uses."""
-    out = {"base": f"config/cases/{w.case}.yaml"}
-    wave = config.get("calibrated_cases", {}).get(w.case)
+    out = {"base": STUDY_BASE if w.case in STUDY_CASES else f"config/cases/{w.case}.yaml"}
+    wave = case_wave(w.case)
     if wave is not None:
         out["calibration"] = f"results/{w.profile}/calibration/{wave}.json"
     return out
@@ -15,7 +15,7 @@ rule write_case:
     output:
         "results/{profile}/cases/{case}/case.yaml",
     params:
-        overrides=lambda w: config["profiles"][w.profile],
+        overrides=case_overrides,
     log:
         "results/{profile}/logs/write_case/{case}.log",
     script:

@@ -1,0 +1,129 @@
+"""The Snakemake workflow: the paper profile's DAG holds every case, table and figure of
+the study; the smoke profile runs end to end; a figure or a damping-zone edit reruns only
+what it touches."""
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+sys.path.insert(0, str(ROOT / "src"))
+from sphtank.study import cases as study_cases  # noqa: E402
+
+CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+STUDY_TABLES = ["table4_floating_immersion", "table5_energy_flux", "table6_fixed_vs_floating",
+                "table_length_study", "table_density_study", "fixed_box_pressure", "case2_rmse"]
+FIGURES = ["fig03_fixed_box_pressure", "fig06_case2_elevations", "fig07_case2_spectra",
+           "fig08_case2_motions", "fig09_case2_tensions", "fig10_immersion_elevations",
+           "fig11_immersion_motions", "fig12_length_reflection_transmission", "fig13_velocity_fields",
+           "fig14_density_elevations", "fig15_density_motions", "fig16_pressure_fields",
+           "fig17_pressure_series"]
+
+
+def snakemake(*args, cwd=ROOT, timeout=600):
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
+    return subprocess.run(SNAKEMAKE + list(args), cwd=cwd, env=env, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def planned_jobs(*args, cwd=ROOT):
+    """(rule, output) of every job a dry run would execute."""
+    r = snakemake("-n", "--quiet", "all", *args, cwd=cwd) if False else snakemake("-n", *args, cwd=cwd)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    jobs, rule = [], None
+    for line in (r.stdout + r.stderr).splitlines():
+        m = re.match(r"^(?:local)?rule (\w+):", line.strip())
+        if m:
+            rule = m.group(1)
+        m = re.match(r"^output: (.+)$", line.strip())
+        if m and rule:
+            jobs.extend((rule, o.strip()) for o in m.group(1).split(","))
+            rule = None
+    return jobs
+
+
+def test_paper_profile_dag_holds_every_case_table_and_figure():
+    jobs = planned_jobs("--config", "profile=paper", "--forceall")
+    outputs = {o for _, o in jobs}
+    cases = study_cases.study_cases(CONFIG["study"])
+    assert len(cases) == 20  # 12 immersion (6 d1, floating and fixed) + 6 new lengths + 2 new densities
+    for name in list(cases) + ["fixed_box", "peng2013", "still_water", "dam_break"]:
+        assert f"results/paper/cases/{name}/run.nc" in outputs, name
+    for name in cases:
+        assert f"results/paper/cases/{name}/analysis.nc" in outputs, name
+    for wave in CONFIG["waves"]:
+        assert f"results/paper/calibration/{wave}.json" in outputs, wave
+    for study in ("immersion", "length", "density"):
+        assert f"results/paper/studies/{study}.nc" in outputs
+    for table in STUDY_TABLES:
+        assert f"results/paper/tables/{table}.csv" in outputs, table
+    for fig in FIGURES:
+        assert f"results/paper/figures/{fig}.png" in outputs, fig
+    assert "results/paper/conclusions.md" in outputs
+    # a case two studies share runs once
+    runs = [o for r, o in jobs if r == "run_case"]
+    assert len(runs) == len(set(runs))
+
+
+def test_a_case_the_studies_share_is_one_case():
+    members = study_cases.study_members(CONFIG["study"])
+    shared = {c.name for _, c in members["immersion"]} & {c.name for _, c in members["length"]} \
+        & {c.name for _, c in members["density"]}
+    assert shared == {"study_lf0.63_T1.0_d1_10cm_rho700_floating"}
+
+
+@pytest.fixture(scope="module")
+def smoke_tree(tmp_path_factory):
+    """A copy of the workflow with the smoke profile run end to end in it."""
+    tree = tmp_path_factory.mktemp("workflow")
+    for name in ("Snakefile", "config", "workflow", "src"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, tree / name)
+    r = snakemake("--cores", "2", "--config", "profile=smoke", cwd=tree, timeout=1200)
+    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
+    return tree
+
+
+def test_smoke_profile_writes_every_table_and_figure_with_finite_numbers(smoke_tree):
+    out = smoke_tree / "results" / "smoke"
+    for fig in FIGURES:
+        p = out / "figures" / f"{fig}.png"
+        assert p.is_file() and p.stat().st_size > 1000, fig
+    for table in STUDY_TABLES:
+        csv = out / "tables" / f"{table}.csv"
+        assert csv.is_file() and (out / "tables" / f"{table}.md").is_file(), table
+        df = pd.read_csv(csv, comment="#")
+        numbers = df.select_dtypes("number")
+        if table != "case2_rmse":  # without the experiment its RMSE column is NaN by design
+            assert numbers.size and np.isfinite(numbers.to_numpy()).any(), table
+    assert "reproduced" in (out / "conclusions.md").read_text()
+
+
+def test_forcing_one_figure_reruns_only_that_figure(smoke_tree):
+    jobs = planned_jobs("--config", "profile=smoke", "-f", "results/smoke/figures/fig12_length_reflection_transmission.png",
+                        cwd=smoke_tree)
+    assert [r for r, _ in jobs] == ["fig_study"]
+
+
+def test_a_damping_zone_edit_reruns_the_cases_it_touches_and_nothing_else(smoke_tree):
+    cfg = yaml.safe_load((smoke_tree / "config" / "config.yaml").read_text())
+    cfg["study"]["damping_length"] = 1.6
+    edited = smoke_tree / "edited.yaml"
+    edited.write_text(yaml.safe_dump(cfg))
+    jobs = planned_jobs("--configfile", str(edited), "--config", "profile=smoke", cwd=smoke_tree)
+    ran = {r for r, _ in jobs}
+    runs = [o for r, o in jobs if r == "run_case"]
+    assert runs and all("/cases/study_" in o for o in runs)
+    assert len(runs) == 20
+    assert "calibrate_waves" not in ran
+    assert not any(o.endswith(("fixed_box_pressure.csv", "case2_rmse.csv")) for _, o in jobs)

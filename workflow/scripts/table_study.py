@@ -1,0 +1,27 @@
+"""table_study: a parameter-study table (Tables 4-6, relative length, density) as CSV +
+Markdown, or conclusions.md, from the study datasets results/<profile>/studies/*.nc."""
+import logging
+
+import xarray as xr
+
+from sphtank.study import table_study
+
+NEEDS = {"table4": ("immersion",), "table5": ("immersion",), "table6": ("immersion",),
+         "table_length": ("length",), "table_density": ("density",),
+         "conclusions": ("immersion", "length", "density")}
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+table = snakemake.params.table
+studies = []
+for name in NEEDS[table]:
+    path = getattr(snakemake.input, name)
+    logging.info("%s: reading %s", table, path)
+    ds = xr.open_dataset(path)
+    studies.append(ds.load())
+    ds.close()
+if table == "conclusions":
+    result = table_study.conclusions(*studies, snakemake.output.md)
+    logging.info("verdicts: %s", "; ".join(f"{c}: {v}" for c, v in zip(result.conclusion, result.verdict)))
+else:
+    getattr(table_study, table)(*studies, snakemake.output.csv, snakemake.output.md)
+logging.info("%s written", table)
