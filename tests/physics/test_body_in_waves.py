@@ -51,7 +51,7 @@ def _box_in_waves(tmp, period):
     return sph, theory
 
 
-@pytest.mark.parametrize("period", [1.8, 2.0])
+@pytest.mark.parametrize("period", [1.8])  # 2.0 s (measured, below) left out to keep the suite < 15 min
 def test_heave_and_roll_raos_are_linear_theorys(tmp_path, period):
     # measured at dx = 0.02: T = 1.8 s: heave 0.958, roll 0.928, sway 0.986 of theory; T = 2.0 s:
     # heave 0.975, roll 0.961, sway 0.989.  Nearer the

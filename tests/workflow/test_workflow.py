@@ -38,7 +38,7 @@ def snakemake(*args, cwd=ROOT, timeout=600):
 
 def planned_jobs(*args, cwd=ROOT):
     """(rule, output) of every job a dry run would execute."""
-    r = snakemake("-n", "--quiet", "all", *args, cwd=cwd) if False else snakemake("-n", *args, cwd=cwd)
+    r = snakemake("-n", *args, cwd=cwd)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     jobs, rule = [], None
     for line in (r.stdout + r.stderr).splitlines():
@@ -127,3 +127,15 @@ def test_a_damping_zone_edit_reruns_the_cases_it_touches_and_nothing_else(smoke_
     assert len(runs) == 20
     assert "calibrate_waves" not in ran
     assert not any(o.endswith(("fixed_box_pressure.csv", "case2_rmse.csv")) for _, o in jobs)
+
+
+def test_slurm_profile_dry_runs_the_paper_profile():
+    jobs = planned_jobs("--workflow-profile", "workflow/profiles/slurm", "--config", "profile=paper",
+                        "--forceall")
+    assert any(r == "run_case" for r, _ in jobs) and any(r == "fig_study" for r, _ in jobs)
+
+
+def test_report_of_the_smoke_run_is_written(smoke_tree):
+    r = snakemake("--report", "report.html", "--config", "profile=smoke", cwd=smoke_tree, timeout=300)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert (smoke_tree / "report.html").stat().st_size > 10000

@@ -2,19 +2,6 @@
 # paper's Table 2) and Figs. 6-9.  The experimental series, when a user has them, go in
 # config/reference/peng2013/series.csv (format: sphtank.analysis.case2); without it the
 # table's RMSE column is NaN, "experimental series not available".
-from pathlib import Path
-
-CASE2_REFERENCE = Path(workflow.basedir) / "config" / "reference" / "peng2013"
-
-
-def case2_inputs(w):
-    """The case's run and scene, and the experimental series when present."""
-    out = {"run": f"results/{w.profile}/cases/peng2013/run.nc",
-           "case": f"results/{w.profile}/cases/peng2013/case.yaml"}
-    series = CASE2_REFERENCE / "series.csv"
-    if series.is_file():
-        out["reference"] = str(series)
-    return out
 
 
 rule table_case2_rmse:

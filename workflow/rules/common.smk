@@ -54,3 +54,44 @@ def case_wave(case):
         base = _yaml.safe_load(Path(STUDY_BASE).read_text())
         return _study.wave_name(STUDY_CASES[case], config["waves"], base["wavemaker"]["wave_height"])
     return config.get("calibrated_cases", {}).get(case)
+
+
+def case_inputs(w):
+    """The base scene, and the calibration whose stroke a structure case uses."""
+    out = {"base": STUDY_BASE if w.case in STUDY_CASES else f"config/cases/{w.case}.yaml"}
+    wave = case_wave(w.case)
+    if wave is not None:
+        out["calibration"] = f"results/{w.profile}/calibration/{wave}.json"
+    return out
+
+
+CASE2_REFERENCE = Path(workflow.basedir) / "config" / "reference" / "peng2013"
+
+
+def case2_inputs(w):
+    """The case's run and scene, and the experimental series when present."""
+    out = {"run": f"results/{w.profile}/cases/peng2013/run.nc",
+           "case": f"results/{w.profile}/cases/peng2013/case.yaml"}
+    series = CASE2_REFERENCE / "series.csv"
+    if series.is_file():
+        out["reference"] = str(series)
+    return out
+
+
+def study_runs(study, profile):
+    return [f"results/{profile}/cases/{case.name}/run.nc" for _, case in STUDY_MEMBERS[study]]
+
+
+def study_analyses(study, profile):
+    return [f"results/{profile}/cases/{case.name}/analysis.nc" for _, case in STUDY_MEMBERS[study]]
+
+
+def figure_snapshot_cases(figure):
+    """The cases whose snapshots a field figure draws: those of the study nearest the
+    figure's parameter values (relative length or density)."""
+    study, wanted = STUDY_FIGURES[figure]
+    if wanted is None:
+        return []
+    rows = STUDY_MEMBERS[study]
+    key = list(rows[0][0])[0]
+    return [min(rows, key=lambda r: abs(r[0][key] - v))[1].name for v in wanted]

@@ -1,14 +1,5 @@
 # Scenes of a profile and their runs.
 
-def case_inputs(w):
-    """The base scene, and the calibration whose stroke a structure case uses."""
-    out = {"base": STUDY_BASE if w.case in STUDY_CASES else f"config/cases/{w.case}.yaml"}
-    wave = case_wave(w.case)
-    if wave is not None:
-        out["calibration"] = f"results/{w.profile}/calibration/{wave}.json"
-    return out
-
-
 rule write_case:
     input:
         unpack(case_inputs),

@@ -2,14 +2,6 @@
 # STUDY_CASES), analysed one by one, gathered into one dataset per study, then Tables 4-6,
 # the length and density tables, conclusions.md and Figs. 10-17.
 
-def study_runs(study, profile):
-    return [f"results/{profile}/cases/{case.name}/run.nc" for _, case in STUDY_MEMBERS[study]]
-
-
-def study_analyses(study, profile):
-    return [f"results/{profile}/cases/{case.name}/analysis.nc" for _, case in STUDY_MEMBERS[study]]
-
-
 rule analyse_case:
     input:
         run="results/{profile}/cases/{case}/run.nc",
@@ -94,17 +86,6 @@ STUDY_FIGURES = {  # figure -> (study, the snapshot cases it reads: parameter va
     "fig16_pressure_fields": ("density", [700.0, 400.0]),
     "fig17_pressure_series": ("density", None),
 }
-
-
-def figure_snapshot_cases(figure):
-    """The cases whose snapshots a field figure draws: those of the study nearest the
-    figure's parameter values (relative length or density)."""
-    study, wanted = STUDY_FIGURES[figure]
-    if wanted is None:
-        return []
-    rows = STUDY_MEMBERS[study]
-    key = list(rows[0][0])[0]
-    return [min(rows, key=lambda r: abs(r[0][key] - v))[1].name for v in wanted]
 
 
 rule fig_study:
