@@ -26,6 +26,11 @@ class SceneError(ValueError):
     """A scene that cannot be run; the message names the key, the value and what is valid."""
 
 
+class SceneWarning(UserWarning):
+    """A scene that runs but asks for something outside a theory's range (the wave is
+    beyond the breaking limit, or Madsen's second-order term outside its validity)."""
+
+
 # ----------------------------------------------------------------------------- dataclasses
 @dataclass(frozen=True)
 class Tank:
@@ -340,6 +345,7 @@ def _check_geometry(doc: dict) -> dict:
                             f"3 dx + stroke/2 = {3 * dx + 0.5 * wm.get('stroke', 0.0):.4g}")
         if wm["x"] >= length - 4 * dx:
             problems.append(f"wavemaker.x = {wm['x']!r}: must be < tank.length - 4 dx = {length - 4 * dx:.4g}")
+        _warn_wave_limits(wm, doc["water"]["depth"])
     dz = doc.get("damping")
     if dz is not None and dz["x_start"] >= length:
         problems.append(f"damping.x_start = {dz['x_start']!r}: must be < tank.length = {length!r}")
@@ -422,6 +428,27 @@ def _check_geometry(doc: dict) -> dict:
     if problems:
         raise SceneError("invalid scene:\n  " + "\n  ".join(problems))
     return derived
+
+
+def _warn_wave_limits(wm: dict, depth: float) -> None:
+    """Warn (SceneWarning) when the target wave is beyond Miche's breaking limit or asks
+    for Madsen's second-order term outside H L^2 / d^3 < 8 pi^2 / 3 (method.md 8.5)."""
+    import warnings
+
+    from .theory import linear_waves
+
+    H, T = wm.get("wave_height"), wm.get("wave_period")
+    if "motion_file" in wm or not H or not T or H <= 0 or T <= 0:
+        return
+    h_max = float(linear_waves.breaking_limit(T, depth))
+    if H > h_max:
+        warnings.warn(f"wavemaker.wave_height = {H!r}: beyond the breaking limit H_max = {h_max:.4g} m "
+                      f"(Miche, T = {T!r} s, d = {depth!r} m); the wave will break", SceneWarning, stacklevel=3)
+    if wm.get("second_order", True) and not linear_waves.madsen_valid(H, T, depth):
+        u = float(linear_waves.ursell_number(H, T, depth))
+        warnings.warn(f"wavemaker.second_order = true with wave_height = {H!r}, wave_period = {T!r}: "
+                      f"H L^2/d^3 = {u:.3g} is outside Madsen's validity (< 8 pi^2/3 = 26.3, method.md 8.5)",
+                      SceneWarning, stacklevel=3)
 
 
 def _check_body_shape(b: dict, key: str, problems: list) -> bool:
@@ -622,4 +649,4 @@ def replace(scene: Scene, **overrides) -> Scene:
     return from_dict(merge(scene.raw, overrides))
 
 
-__all__ = ["Scene", "SceneError", "load", "from_dict", "validate", "replace", "merge", "schema"]
+__all__ = ["Scene", "SceneError", "SceneWarning", "load", "from_dict", "validate", "replace", "merge", "schema"]

@@ -72,3 +72,24 @@ def test_cli_check_fails_before_compute(tmp_path, capsys):
         cli.main(["check", str(bad)])
     assert exc.value.code == 2
     assert "water.depth = 0.8" in capsys.readouterr().err
+
+
+def test_wave_beyond_breaking_limit_warns_naming_the_key(load_case):
+    # Miche at T = 1.0 s, d = 0.6 m: H_max = 0.142 L tanh(kd) = 0.215 m
+    with pytest.warns(config.SceneWarning, match=r"wavemaker.wave_height = 0.25: beyond the breaking limit H_max = 0.215"):
+        load_case("wave_tank", wavemaker={"wave_height": 0.25})
+
+
+def test_madsen_outside_validity_warns_naming_the_key(load_case):
+    # T = 4 s, d = 0.6 m, H = 0.1 m: H L^2 / d^3 = 43 > 8 pi^2 / 3 = 26.3
+    with pytest.warns(config.SceneWarning, match=r"wavemaker.second_order = true .* outside Madsen's validity"):
+        load_case("wave_tank", wavemaker={"wave_height": 0.1, "wave_period": 4.0},
+                  damping={"x_start": 3.0, "length": 4.0})
+
+
+def test_a_wave_within_both_limits_does_not_warn(load_case):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", config.SceneWarning)
+        load_case("wave_tank")

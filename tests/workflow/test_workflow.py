@@ -36,6 +36,13 @@ def snakemake(*args, cwd=ROOT, timeout=600):
                           timeout=timeout)
 
 
+def csv_blocks(path):
+    """The tables of a CSV file: blocks separated by blank lines, '#' lines dropped."""
+    import io
+    text = "\n".join(line for line in Path(path).read_text().splitlines() if not line.startswith("#"))
+    return [pd.read_csv(io.StringIO(b)) for b in text.split("\n\n") if b.strip()]
+
+
 def planned_jobs(*args, cwd=ROOT):
     """(rule, output) of every job a dry run would execute."""
     r = snakemake("-n", *args, cwd=cwd)
@@ -102,10 +109,11 @@ def test_smoke_profile_writes_every_table_and_figure_with_finite_numbers(smoke_t
     for table in STUDY_TABLES:
         csv = out / "tables" / f"{table}.csv"
         assert csv.is_file() and (out / "tables" / f"{table}.md").is_file(), table
-        df = pd.read_csv(csv, comment="#")
-        numbers = df.select_dtypes("number")
-        if table != "case2_rmse":  # without the experiment its RMSE column is NaN by design
-            assert numbers.size and np.isfinite(numbers.to_numpy()).any(), table
+        for block in csv_blocks(csv):  # case2_rmse holds two tables, one blank line apart
+            numbers = block.select_dtypes("number").to_numpy()
+            # (without the experiment, case 2's RMSE column is NaN by design; its other
+            # columns and its second table hold numbers)
+            assert numbers.size and np.isfinite(numbers).any(), table
     assert "reproduced" in (out / "conclusions.md").read_text()
 
 
