@@ -211,3 +211,36 @@ def test_table5_from_table4_with_inferred_incident_height():
     e = energy_fluxes(hi, t4["Hr_cm"], t4["Ht1_cm"], t4["Ht2_cm"], T, D)
     np.testing.assert_allclose(e.transmitted, t5["E_transmitted"], atol=0.01)
     np.testing.assert_allclose(e.loss, t5["E_loss"], atol=0.01)
+
+
+# --- separation with decay --------------------------------------------------------------
+
+def _decaying_pattern(x, delta, x_face, a_i_face, a_r_face):
+    """Incident and reflected waves that each lose amplitude along their path (1/m)."""
+    a_i = a_i_face * np.exp(-delta * (x - x_face))   # larger upstream of the face
+    a_r = a_r_face * np.exp(-delta * (x_face - x))   # smaller upstream of the face
+    return a_i * np.cos(K * x - W * TIME + EPS_I) + a_r * np.cos(K * x + W * TIME + EPS_R)
+
+
+def test_decaying_separation_recovers_the_decay_and_the_reflection_at_the_face():
+    from sphtank.analysis.reflection import decaying_separation
+
+    xs = [1.0, 1.385, 1.7]              # the fixed-box case's U1-U3
+    x_face, delta = 2.2, 0.045          # 4.5 %/m, as the dx = 0.02 tank measures
+    etas = [_decaying_pattern(x, delta, x_face, 0.02, 0.0188) for x in xs]
+    sep = decaying_separation(TIME, etas, xs, T, D, x_ref=x_face, window=(5.0, 15.0))
+    assert sep.decay == pytest.approx(delta, abs=1e-6)
+    assert sep.reflection_coefficient == pytest.approx(0.94, abs=1e-6)
+    assert sep.residual < 1e-9 < sep.residual_no_decay
+    # without the decay the same gauges report a smaller reflection
+    assert mansard_funke(TIME, etas, xs, T, D, window=(5.0, 15.0)).reflection_coefficient < 0.90
+
+
+def test_decaying_separation_with_no_decay_is_mansard_funke():
+    from sphtank.analysis.reflection import decaying_separation
+
+    xs = [1.0, 1.385, 1.7]
+    etas = [standing_pattern(x, mean=0.0, a2=0.0) for x in xs]
+    sep = decaying_separation(TIME, etas, xs, T, D, x_ref=2.2, window=(5.0, 15.0))
+    assert sep.decay < 1e-6
+    assert sep.reflection_coefficient == pytest.approx(A_R / A_I, abs=1e-6)

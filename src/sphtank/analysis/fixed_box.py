@@ -14,7 +14,7 @@ import pandas as pd
 from ..scene import represented_bounds
 from ..theory import mei_black
 from .harmonics import harmonic
-from .reflection import goda_suzuki, mansard_funke
+from .reflection import decaying_separation, goda_suzuki, mansard_funke
 
 
 def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_modes=80):
@@ -32,6 +32,8 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
     etas = [run.elevation.sel(gauge=n).values for n in upstream]
     two = goda_suzuki(t, etas[0], etas[1], xs[0], xs[1], T, depth, window=window)
     three = mansard_funke(t, etas, xs, T, depth, window=window) if len(upstream) >= 3 else None
+    x_face = represented_bounds(scene, 0)[0]
+    decayed = decaying_separation(t, etas, xs, T, depth, x_face, window=window) if len(upstream) >= 3 else None
     a_i = two.incident_amplitude
     trans = harmonic(t, run.elevation.sel(gauge=downstream).values, T, window=window)
     # the outline the particles represent (at dx = 0.02 the 0.63 x 0.15 box is 0.64 x 0.16)
@@ -62,6 +64,8 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
         "t_ref_s": t_ref, "amplitude_m": a_i,
         "incident_height_m": 2 * a_i, "K_R_sph_two_point": two.reflection_coefficient,
         "K_R_sph_three_gauge": three.reflection_coefficient if three else np.nan,
+        "K_R_sph_at_face": decayed.reflection_coefficient if decayed else np.nan,
+        "decay_per_m": decayed.decay if decayed else np.nan,
         "K_T_sph": trans.amplitude[0] / a_i, "K_R_theory": theory.K_R, "K_T_theory": theory.K_T,
         "spacing_warning": two.warning, "window_s": tuple(window),
         "represented_width_m": x1 - x0, "represented_draft_m": depth - y0,

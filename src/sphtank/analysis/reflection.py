@@ -31,6 +31,8 @@ __all__ = [
     "goda_suzuki",
     "mansard_funke",
     "energy_fluxes",
+    "decaying_separation",
+    "DecayingSeparation",
     "GODA_RANGE",
     "SINGULAR_MARGIN",
 ]
@@ -219,6 +221,67 @@ def mansard_funke(t, etas, xs, period, depth, window=None, n_harmonics=2, g=G) -
         )
     return _result("mansard_funke", period, depth, k, sol[0], sol[1], tuple(spacings),
                    "; ".join(reasons), residual, cond, fits)
+
+
+@dataclass(frozen=True)
+class DecayingSeparation:
+    """Result of decaying_separation(): amplitudes referred to x_ref (m).
+
+    decay: the spatial amplitude decay rate delta (1/m) fitted (or given); the incident
+    wave is I exp((i k - delta) x), the reflected R exp((-i k + delta) x), so that both
+    lose amplitude in their direction of travel.  incident_amplitude, reflected_amplitude:
+    |I|, |R| at x_ref; reflection_coefficient: their ratio there; residual: rms misfit of
+    the gauges' first harmonics (m); residual_no_decay: the same with delta = 0.
+    """
+
+    decay: float
+    x_ref: float
+    incident_amplitude: float
+    reflected_amplitude: float
+    reflection_coefficient: float
+    residual: float
+    residual_no_decay: float
+
+
+def decaying_separation(t, etas, xs, period, depth, x_ref, window=None, decay=None, max_decay=0.2,
+                        n_harmonics=2, g=G) -> DecayingSeparation:
+    """Incident/reflected separation with the waves' own decay (three or more gauges).
+
+    Mansard & Funke's least squares with each wave damped along its path, Z_j =
+    I exp((i k - delta) x_j) + R exp((-i k + delta) x_j), so that a reflection
+    coefficient measured some way off the structure can be referred to it (x_ref, e.g.
+    the body's seaward face).  decay=None fits delta (1/m) in [0, max_decay] by
+    minimising the misfit (golden-section search over the linear solutions for I, R);
+    a given decay (e.g. measured in the empty tank) is used as it is.
+    """
+    xs = np.asarray(xs, dtype=float).ravel()
+    if xs.size < 3:
+        raise ValueError("decaying_separation needs at least three gauges")
+    k = float(wavenumber(period, depth, g))
+    _, z = _first_harmonics(t, [np.asarray(e, dtype=float) for e in etas], period, window, n_harmonics)
+
+    def solve(delta):
+        m = np.column_stack([np.exp((1j * k - delta) * xs), np.exp((-1j * k + delta) * xs)])
+        sol = np.linalg.lstsq(m, z, rcond=None)[0]
+        return sol, float(np.sqrt(np.mean(np.abs(m @ sol - z) ** 2)))
+
+    if decay is None:
+        a, b = 0.0, float(max_decay)
+        ratio = (np.sqrt(5.0) - 1.0) / 2.0
+        c, d = b - ratio * (b - a), a + ratio * (b - a)
+        for _ in range(60):
+            if solve(c)[1] < solve(d)[1]:
+                b, d = d, c
+                c = b - ratio * (b - a)
+            else:
+                a, c = c, d
+                d = a + ratio * (b - a)
+        decay = 0.5 * (a + b)
+    sol, res = solve(float(decay))
+    a_i = abs(sol[0]) * np.exp(-decay * x_ref)
+    a_r = abs(sol[1]) * np.exp(decay * x_ref)
+    return DecayingSeparation(float(decay), float(x_ref), float(a_i), float(a_r), float(a_r / a_i), res,
+                              solve(0.0)[1])
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,8 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path):
     waves_rows = pd.DataFrame([
         {"quantity": "K_R (two-point U1-U2)", "sph": waves["K_R_sph_two_point"], "theory": waves["K_R_theory"]},
         {"quantity": "K_R (three-gauge U1-U3)", "sph": waves["K_R_sph_three_gauge"], "theory": waves["K_R_theory"]},
+        {"quantity": f"K_R at the seaward face (U1-U3, fitted decay {100 * waves['decay_per_m']:.1f} %/m)",
+         "sph": waves["K_R_sph_at_face"], "theory": waves["K_R_theory"]},
         {"quantity": "K_T (T1 / incident)", "sph": waves["K_T_sph"], "theory": waves["K_T_theory"]},
     ])
     waves_rows["difference"] = waves_rows.sph - waves_rows.theory
@@ -30,7 +32,10 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path):
           "The paper gives this comparison only as graphs (Fig. 3); the theory column is the linear "
           "solution (theory/mei_black.py, 80 modes) for the incident wave the SPH tank delivers. "
           "Probes 1 and 9 sit at the still water level and dry in troughs (dry fraction column): "
-          "their first harmonic is not comparable with linear theory.\n\n"
+          "their first harmonic is not comparable with linear theory. U1-U3 sit 0.5-1.2 m upstream "
+          "of the box, and the SPH waves lose amplitude as they travel (artificial viscosity): the "
+          "'at the seaward face' row fits that decay to the three gauges together with the incident "
+          "and reflected waves (analysis.reflection.decaying_separation) and refers K_R to the face.\n\n"
           + table.round(3).to_markdown(index=False) + "\n\n" + waves_rows.round(3).to_markdown(index=False) + "\n")
     write_text(md, md_path)
     return table, waves
