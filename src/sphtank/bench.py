@@ -8,6 +8,7 @@ evaluation alone), compile time (apart) and the projected wall time of 20 s.
 """
 from __future__ import annotations
 
+import copy
 import time
 from pathlib import Path
 
@@ -91,3 +92,55 @@ def engine_benchmark(steps=200, quick=False):
     prov = provenance()
     prov.pop("scene_yaml", None)
     return {"benchmark": "engine", "rows": rows, "provenance": prov}
+
+
+def feature_scenes(dx=0.02):
+    """The wave tank of case 2 built up feature by feature (issue "Fast and accurate",
+    item 3): the same particles wherever possible, so that a feature's cost shows as the
+    difference of ms per step.  The body is case 2's box (0.40 x 0.15 m at (2.95, 0.423)),
+    fully submerged, so fixed, free and moored variants hold the same particles."""
+    base = config.load(CASES / "peng2013.yaml", {"numerics": {"dx": dx}, "output": {"snapshot_times": []}})
+    doc = copy.deepcopy(base.source)
+    for key in ("bodies", "moorings", "damping", "probes"):
+        doc.pop(key, None)
+    box = copy.deepcopy(base.source["bodies"][0])
+    fixed = {**{k: v for k, v in box.items() if k not in ("mass", "inertia", "motion")}, "motion": "fixed"}
+    variants = [
+        ("tank (paddle, no damping zone, no body)", {}),
+        ("+ damping zone", {"damping": base.source["damping"]}),
+        ("+ damping + fixed body", {"damping": base.source["damping"], "bodies": [fixed]}),
+        ("+ damping + free body", {"damping": base.source["damping"], "bodies": [box]}),
+        ("+ damping + moored body", {"damping": base.source["damping"], "bodies": [box],
+                                     "moorings": base.source["moorings"]}),
+    ]
+    out = []
+    for label, extra in variants:
+        d = copy.deepcopy(doc)
+        d.update(copy.deepcopy(extra))
+        d["name"] = "features"
+        out.append((label, config.from_dict(d)))
+    return out
+
+
+def feature_benchmark(steps=300, dx=0.02, repeats=3):
+    """ms per step of each feature_scenes() variant on 2 threads (best of `repeats`
+    timings of `steps` steps, after a warm-up past the start-up transient)."""
+    threads = min(2, numba.config.NUMBA_NUM_THREADS)
+    rows = []
+    for label, scene in feature_scenes(dx):
+        best = None
+        for _ in range(repeats):
+            r = measure(scene, steps, threads)
+            if best is None or r["ms_per_step"] < best["ms_per_step"]:
+                best = r
+        best = {"variant": label, **best}
+        rows.append(best)
+        print(f"{label:42s} {best['particles']:6d} particles  {best['ms_per_step']:.3f} ms/step  "
+              f"{best['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s")
+    base = rows[0]["ms_per_step"] / rows[0]["particles"]
+    for r in rows:
+        r["ms_per_step_per_particle_vs_tank"] = round(r["ms_per_step"] / r["particles"] / base, 4)
+    prov = provenance()
+    prov.pop("scene_yaml", None)
+    return {"benchmark": "features", "dx_m": dx, "steps": steps, "repeats": repeats, "rows": rows,
+            "provenance": prov}

@@ -139,11 +139,18 @@ def cmd_inspect(args):
     return 0
 
 
-def cmd_bench(args):
-    from .bench import engine_benchmark
+DEFAULT_BENCH = "results/benchmark/engine.json"
 
-    result = engine_benchmark(steps=args.steps, quick=args.quick)
-    path = Path(args.out)
+
+def cmd_bench(args):
+    from .bench import engine_benchmark, feature_benchmark
+
+    if args.features:
+        result = feature_benchmark(steps=args.steps, dx=0.02)
+        path = Path(args.out if args.out != DEFAULT_BENCH else "results/benchmark/features.json")
+    else:
+        result = engine_benchmark(steps=args.steps, quick=args.quick)
+        path = Path(args.out)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(result, indent=2) + "\n")
     print(f"written {path}")
@@ -186,7 +193,10 @@ def main(argv=None):
     p = sub.add_parser("bench", help="engine benchmark -> results/benchmark/engine.json")
     p.add_argument("--steps", type=int, default=200, help="timed steps per configuration")
     p.add_argument("--quick", action="store_true", help="coarse tanks (dx = 0.02), for a smoke test")
-    p.add_argument("--out", default="results/benchmark/engine.json")
+    p.add_argument("--features", action="store_true",
+                   help="feature cost: the case-2 tank with and without damping zone, fixed, free and "
+                        "moored body (dx = 0.02) -> results/benchmark/features.json")
+    p.add_argument("--out", default=DEFAULT_BENCH)
     p.set_defaults(func=cmd_bench)
 
     args = parser.parse_args(argv)
