@@ -87,3 +87,20 @@ def test_heave_decay_period_is_linear_theorys(tmp_path):
                                             scene.bodies[0].mass)
     # measured at dx = 0.02: 1.00 s against 0.997 s
     assert abs(period / theory - 1.0) < 0.10
+
+
+def test_two_free_bodies_each_float_at_their_own_draft(tmp_path):
+    # two boxes of density 700 and 500 released 5 mm above their Archimedes drafts: each
+    # body's loads must reach that body alone (swapped loads would sink the lighter one)
+    boxes = [{"name": "heavy", "center": [1.0, 0.575], "width": 0.40, "height": 0.15, "motion": "free",
+              "density": 700.0},
+             {"name": "light", "center": [2.6, 0.605], "width": 0.40, "height": 0.15, "motion": "free",
+              "density": 500.0}]
+    scene, run = _run(tmp_path, 3.6, 4.0, boxes)
+    last = run.time >= run.time[-1] - 1.0
+    for k, b in enumerate(scene.bodies):
+        x0, x1, y0, _ = represented_bounds(scene, k)
+        draft = b.mass / (RHO0 * (x1 - x0))
+        bottom = y0 + float(run.heave.isel(body=k).where(last, drop=True).mean())
+        assert abs(bottom - (DEPTH - draft)) < 0.3 * DX, b.name
+        assert float(np.abs(run["roll"].isel(body=k)).max()) < 0.01, b.name
