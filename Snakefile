@@ -12,6 +12,7 @@ include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/validate.smk"
 include: "workflow/rules/case2.smk"
 include: "workflow/rules/study.smk"
+include: "workflow/rules/benchmark.smk"
 
 
 rule all:
