@@ -11,7 +11,8 @@ import numpy as np  # noqa: E402
 
 from ...particles import BODY, FLUID, WALL  # noqa: E402
 from .fig12_length_reflection_transmission import NAMED, named_indices  # noqa: E402
-from .study_style import finish_study, last_snapshots, note_empty, read_fields  # noqa: E402
+from .study_style import (colorbar_or_blank, finish_study, frame_window, last_snapshots, note_empty,  # noqa: E402
+                          read_fields)
 
 CELL = 0.025       # m: grid cell of the paper's velocity maps
 HALF_WINDOW = 1.2  # m: x-window half width around the body centre
@@ -117,14 +118,9 @@ def figure(length, fields, path):
                       scale=vmax / (1.5 * s * CELL), width=0.0015, color="white")
             ax.scatter(wx, wy, s=0.5, c="0.6", lw=0)
             ax.scatter(bx, by, s=0.8, c="k", lw=0)
-            ax.set_xlim(win[0], win[1])
-            ax.set_ylim(win[2], win[3])
-            ax.set_aspect("equal")
+            frame_window(ax, win)
     cax = fig.add_subplot(gs[:, 4])
-    if mappable is not None:
-        fig.colorbar(mappable, cax=cax, label="|v| (m/s), cell mean of fluid particles")
-    else:
-        cax.axis("off")
+    colorbar_or_blank(fig, cax, mappable, "|v| (m/s), cell mean of fluid particles")
     fig.suptitle(f"Ren et al. Fig. 13: velocity fields at four phases of one period, "
                  f"{CELL:g} m x {CELL:g} m grid (d1 = 10 cm, 700 kg/m3, "
                  f"H = {length.attrs.get('wave_height_m', '?')} m)", fontsize=10)

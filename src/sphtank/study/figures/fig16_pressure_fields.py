@@ -9,7 +9,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ...particles import BODY, FLUID, WALL  # noqa: E402
-from .study_style import finish_study, last_snapshots, note_empty, read_fields  # noqa: E402
+from .study_style import (colorbar_or_blank, finish_study, frame_window, last_snapshots, note_empty,  # noqa: E402
+                          read_fields)
 
 DENSITIES = (700.0, 400.0)  # kg/m3: left and right column, as in the paper
 HALF_WINDOW = 1.2           # m: x-window half width around the body centre
@@ -82,14 +83,9 @@ def figure(density, fields, path):
             mappable = ax.scatter(x[fluid], y[fluid], s=size, c=p[fluid], cmap="jet", vmin=vmin, vmax=vmax,
                                   lw=0, rasterized=True)
             ax.set_title(title + f" = {float(f['time'].values[s]):.2f} s", fontsize=9)
-            ax.set_xlim(win[0], win[1])
-            ax.set_ylim(win[2], win[3])
-            ax.set_aspect("equal")
+            frame_window(ax, win)
     cax = fig.add_subplot(gs[:, 2])
-    if mappable is not None:
-        fig.colorbar(mappable, cax=cax, label="p (Pa), fluid particles")
-    else:
-        cax.axis("off")
+    colorbar_or_blank(fig, cax, mappable, "p (Pa), fluid particles")
     fig.suptitle("Ren et al. Fig. 16: pressure field and particles at four phases of one period "
                  "(left 700 kg/m3, right 400 kg/m3; body and walls grey)", fontsize=10)
     shown = density.isel(density=[int(np.flatnonzero(np.isclose(rhos, r))[0]) for r in DENSITIES

@@ -159,3 +159,18 @@ def last_snapshots(fields, n=4):
 __all__ = ["study_source_line", "finish_study", "paper_table", "paper_row", "steady_span",
            "common_span", "series", "value", "case_names", "note_empty", "fmt_cm", "read_fields",
            "last_snapshots", "N_PERIODS", "PAPER_DIR"]
+
+
+def colorbar_or_blank(fig, cax, mappable, label):
+    """A colour bar in cax for mappable, or an empty axis when nothing was drawn."""
+    if mappable is not None:
+        fig.colorbar(mappable, cax=cax, label=label)
+    else:
+        cax.axis("off")
+
+
+def frame_window(ax, win):
+    """Limit ax to win = (x0, x1, y0, y1) at equal aspect."""
+    ax.set_xlim(win[0], win[1])
+    ax.set_ylim(win[2], win[3])
+    ax.set_aspect("equal")
