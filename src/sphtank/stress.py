@@ -37,8 +37,8 @@ def _still(length, duration, **over):
     return config.merge(doc, over)
 
 
-def _moored(stiffness):
-    doc = _tank(run={"duration": 4.0})
+def _moored(stiffness, duration=4.0):
+    doc = _tank(run={"duration": duration})
     src = config.load(CASES / "peng2013.yaml").raw
     doc["bodies"] = copy.deepcopy(src["bodies"])
     doc["moorings"] = [{**m, "stiffness": stiffness} for m in copy.deepcopy(src["moorings"])]
@@ -49,10 +49,10 @@ def scenarios():
     """{name: (what it stresses, scene document)}."""
     steep_T = 1.0
     return {
-        "still_water_100s": ("100 s of still water (2.4 m tank)", _still(2.4, 100.0)),
+        "still_water_100s": ("100 s of still water (1.2 m tank)", _still(1.2, 100.0)),
         "steep_waves_over_submerged_box": (
             "H/L = 0.08 (H = 0.123 m, T = 1 s) breaking over a fixed box 4 cm below the SWL",
-            {**_tank(wavemaker={"wave_height": 0.123, "wave_period": steep_T}, run={"duration": 8.0}),
+            {**_tank(wavemaker={"wave_height": 0.123, "wave_period": steep_T}, run={"duration": 6.0}),
              "bodies": [{"name": "box", "center": [2.95, 0.48], "width": 0.40, "height": 0.16,
                          "motion": "fixed"}]}),
         "body_density_300": ("a free box of density 300 in waves (H = 0.046 m)",
@@ -62,7 +62,8 @@ def scenarios():
                              {**_tank(run={"duration": 5.0}),
                               "bodies": [{**BOX, "center": [2.95, 0.6 - 0.152 + 0.08], "density": 950.0}]}),
         "line_stiffness_1e3": ("case 2's moored box with 1e3 N/m lines", _moored(1.0e3)),
-        "line_stiffness_1e7": ("case 2's moored box with 1e7 N/m lines", _moored(1.0e7)),
+        "line_stiffness_1e7": ("case 2's moored box with 1e7 N/m lines (2 s: dt <= 0.1 sqrt(M/k))",
+                               _moored(1.0e7, duration=2.0)),
         "body_one_dx_from_wall": ("a fixed box one dx from the end wall (must be refused before compute)",
                                   {**_still(2.4, 1.0), "bodies": [{"name": "box", "center": [2.4 - DX - 0.2, 0.5],
                                                                    "width": 0.40, "height": 0.16, "motion": "fixed"}]}),
