@@ -17,8 +17,8 @@ GAUGES = ["W1", "Wm", "W2", "W3", "W4"]
 PROBES = [f"P{i}" for i in range(1, 7)]
 LINES = ["seaward", "leeward"]
 SCALARS = {  # name -> (units, typical value)
-    "incident_height": ("m", 0.08), "reflected_height": ("m", 0.05), "incident_height_3g": ("m", 0.08),
-    "reflected_height_3g": ("m", 0.05), "reflection_coefficient": ("1", 0.6),
+    "incident_height": ("m", 0.08), "reflected_height": ("m", 0.05), "incident_height_2p": ("m", 0.08),
+    "reflected_height_2p": ("m", 0.05), "reflection_coefficient": ("1", 0.6),
     "transmitted_height_1": ("m", 0.03), "transmitted_height_2": ("m", 0.01), "ct1": ("1", 0.4),
     "energy_reflected": ("1", 0.4), "energy_transmitted": ("1", 0.2), "energy_loss": ("1", 0.4),
     "sway_max": ("m", 0.05), "sway_min": ("m", -0.04), "roll_max": ("rad", 0.1), "roll_min": ("rad", -0.08),

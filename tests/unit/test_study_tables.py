@@ -25,8 +25,8 @@ CG_RATIO = 0.473
 GAUGES = ["W1", "Wm", "W2", "W3", "W4"]
 PROBES = [f"P{i}" for i in range(1, 7)]
 LINES = ["seaward", "leeward"]
-UNITS = {"incident_height": "m", "reflected_height": "m", "incident_height_3g": "m",
-         "reflected_height_3g": "m", "transmitted_height_1": "m", "transmitted_height_2": "m",
+UNITS = {"incident_height": "m", "reflected_height": "m", "incident_height_2p": "m",
+         "reflected_height_2p": "m", "transmitted_height_1": "m", "transmitted_height_2": "m",
          "sway_max": "m", "sway_min": "m", "roll_max": "rad", "roll_min": "rad", "heave_max": "m",
          "heave_trough_crest": "m", "heave_trough_trough": "m", "window_start": "s", "window_end": "s"}
 MOTIONS = ("sway_max", "sway_min", "roll_max", "roll_min", "heave_max", "heave_trough_crest",
@@ -55,8 +55,8 @@ def _per_point(n, given, fixed=False):
     v["reflected_height"] = np.linspace(0.03, 0.06, n)
     v["transmitted_height_1"] = np.linspace(0.05, 0.02, n)
     v.update({k: np.asarray(a, dtype=float) for k, a in given.items() if k != "ct1"})
-    v["incident_height_3g"] = v["incident_height"] * 1.01
-    v["reflected_height_3g"] = v["reflected_height"] * 0.98
+    v["incident_height_2p"] = v["incident_height"] * 1.01
+    v["reflected_height_2p"] = v["reflected_height"] * 0.98
     v["reflection_coefficient"] = v["reflected_height"] / v["incident_height"]
     v["ct1"] = np.asarray(given["ct1"], float) if "ct1" in given else v["transmitted_height_1"] / H
     hi = v["incident_height"]

@@ -1,9 +1,9 @@
 """Analysis of one parameter-study case (paper Sec. 5, NOTES.md "Parameter study") and the
 gathering of a study's cases into one dataset.
 
-analyse_case: incident and reflected heights by the two-point method on W1-W2 (with the
-spacing warning: the paper's W1-W2 is 0.49 L) and by the three-gauge least squares on
-W1, Wm, W2; Ht1 and Ht2 at W3 by a harmonic fit over whole steady periods; Ct1 = Ht1 / H;
+analyse_case: incident and reflected heights by the three-gauge least squares on W1, Wm,
+W2 (the primary estimate) and by the paper's two-point method on W1-W2 (with the spacing
+warning: the paper's W1-W2 is 0.49 L); Ht1 and Ht2 at W3 by a harmonic fit over whole steady periods; Ct1 = Ht1 / H;
 the energy fluxes of Table 5; the motion extremes of Figs. 11 and 15 and the line tensions.
 collect_study: one xarray dataset per study with its parameter as a dimension
 (results/<profile>/studies/<study>.nc), holding these numbers and the series.
@@ -96,7 +96,9 @@ def analyse_case(run, scene, wave_height=None, window=None):
                           window=window)
     w3 = harmonic(t, _gauge(run, "W3"), T, window=window, n_harmonics=3)
     ht1, ht2 = float(w3.height[0]), float(w3.height[1])
-    hi, hr = two.incident_height, two.reflected_height
+    # The three-gauge separation is the primary estimate: the paper's W1-W2 pair alone is
+    # 0.49 L apart, where the two-point system amplifies any error about 1/sin(k dl) = 16-fold.
+    hi, hr = three.incident_height, three.reflected_height
     e = energy_fluxes(hi, hr, ht1, ht2, T, depth)
     body = scene.bodies[0]
     floating = body.motion == "free"
@@ -123,11 +125,11 @@ def analyse_case(run, scene, wave_height=None, window=None):
     x0, x1, y0, y1 = represented_bounds(scene, 0)
     m, rad, one = "m", "rad", "1"
     scalars = {
-        "incident_height": (hi, m, "incident wave height, two-point method on W1-W2"),
-        "reflected_height": (hr, m, "reflected wave height Hr, two-point method on W1-W2"),
-        "incident_height_3g": (three.incident_height, m, "incident wave height, three gauges W1, Wm, W2"),
-        "reflected_height_3g": (three.reflected_height, m, "reflected wave height, three gauges W1, Wm, W2"),
-        "reflection_coefficient": (hr / hi, one, "Hr / Hi (two-point)"),
+        "incident_height": (hi, m, "incident wave height, three gauges W1, Wm, W2 (Mansard & Funke)"),
+        "reflected_height": (hr, m, "reflected wave height Hr, three gauges W1, Wm, W2 (Mansard & Funke)"),
+        "incident_height_2p": (two.incident_height, m, "incident wave height, two-point on W1-W2 (the paper's)"),
+        "reflected_height_2p": (two.reflected_height, m, "reflected wave height, two-point on W1-W2 (the paper's)"),
+        "reflection_coefficient": (hr / hi, one, "Hr / Hi (three gauges)"),
         "transmitted_height_1": (ht1, m, "transmitted first-harmonic height Ht1 at W3"),
         "transmitted_height_2": (ht2, m, "transmitted second-harmonic height Ht2 at W3"),
         "ct1": (ht1 / H, one, "Ct1 = Ht1 / H"),
@@ -183,7 +185,7 @@ def _short_record(run, scene, H, window):
     return ds
 
 
-_SCALARS = ("incident_height", "reflected_height", "incident_height_3g", "reflected_height_3g",
+_SCALARS = ("incident_height", "reflected_height", "incident_height_2p", "reflected_height_2p",
             "reflection_coefficient", "transmitted_height_1", "transmitted_height_2", "ct1",
             "energy_reflected", "energy_transmitted", "energy_loss", "sway_max", "sway_min", "roll_max",
             "roll_min", "heave_max", "heave_trough_crest", "heave_trough_trough", "d1_represented",

@@ -131,7 +131,7 @@ def _spacing_text(ds):
     if not warnings:
         return "No two-point spacing warning was recorded."
     return ("Two-point separation warning (W1-W2 = 0.49 L, next to the singular spacing L/2): "
-            + " / ".join(w.rstrip(".") for w in warnings) + ". The three-gauge (Mansard & Funke) Hr is given beside it.")
+            + " / ".join(w.rstrip(".") for w in warnings) + ". So our Hr and Hi are the three-gauge (Mansard & Funke, W1-Wm-W2) ones; the two-point values are given beside them.")
 
 
 def _values(sub, var, scale=1.0, **sel):
@@ -154,9 +154,9 @@ def _ours_over_d1(sub):
         "sph_Ht1_cm": _values(sub, "transmitted_height_1", CM),
         "sph_Ht2_cm": _values(sub, "transmitted_height_2", CM),
         "sph_Ct1": _values(sub, "ct1"),
-        "sph_Hr_3g_cm": _values(sub, "reflected_height_3g", CM),
+        "sph_Hr_2p_cm": _values(sub, "reflected_height_2p", CM),
         "sph_Hi_cm": hi * CM,
-        "sph_Hi_3g_cm": _values(sub, "incident_height_3g", CM),
+        "sph_Hi_2p_cm": _values(sub, "incident_height_2p", CM),
         "sph_K_R": _values(sub, "reflection_coefficient"),
         "sph_K_T": _values(sub, "transmitted_height_1") / hi,
         "theory_K_R": _values(sub, "theory_reflection_coefficient"),
@@ -187,7 +187,7 @@ def _write(df, src, title, text, csv_path, md_path, floatfmt=".4g"):
 
 
 _OURS = ("sph_ values are ours (results/<profile>/studies/{study}.nc), diff_ = ours - paper. "
-         "Hr is the two-point (Goda & Suzuki, W1-W2) reflected height, Ht1 and Ht2 the first and "
+         "Hr is the three-gauge (Mansard & Funke, W1-Wm-W2) reflected height, Ht1 and Ht2 the first and "
          "second harmonic transmitted heights at W3, Ct1 = Ht1 / H with H = 8 cm nominal.")
 
 
@@ -195,10 +195,10 @@ _OURS = ("sph_ values are ours (results/<profile>/studies/{study}.nc), diff_ = o
 
 def table4_frame(immersion):
     """Table 4 (floating): per d1_cm the paper's Hr, Ht1, Ht2 (cm), Ct1 beside ours and
-    ours - paper, then our three-gauge Hr, incident height Hi (two-point and three-gauge)."""
+    ours - paper, then our two-point Hr and the incident heights Hi (three-gauge and two-point)."""
     ours = _ours_over_d1(_floating(immersion))
     df, cols = _beside(read_table4(), ours, [f"{h}_cm" for h in _HEIGHTS] + ["Ct1"])
-    return df[cols + ["sph_Hr_3g_cm", "sph_Hi_cm", "sph_Hi_3g_cm"]]
+    return df[cols + ["sph_Hr_2p_cm", "sph_Hi_cm", "sph_Hi_2p_cm"]]
 
 
 def table4(immersion, csv_path, md_path):
@@ -208,8 +208,8 @@ def table4(immersion, csv_path, md_path):
     text = ("Table 4 of the paper (floating moored box, lf = 0.63 m, T = 1.0 s, density 700 kg/m3) "
             "per immersion d1 (cm, negative = top face above the still water level). paper_ columns "
             "are Table 4 as printed (config/reference/paper/table4_floating_immersion.csv); "
-            + _OURS.format(study="immersion") + " sph_Hr_3g_cm is the three-gauge (Mansard & Funke, "
-            "W1-Wm-W2) reflected height and sph_Hi_cm / sph_Hi_3g_cm the separated incident heights; "
+            + _OURS.format(study="immersion") + " sph_Hr_2p_cm is the two-point (Goda & Suzuki, "
+            "W1-W2, the paper's method) reflected height and sph_Hi_cm / sph_Hi_2p_cm the separated incident heights; "
             "the paper prints none of these. " + _spacing_text(immersion))
     return _write(df, src, "Table 4: floating body, wave heights against immersion d1", text, csv_path, md_path)
 
@@ -232,7 +232,7 @@ def table5(immersion, csv_path, md_path):
             "normalised by the incident flux (E_incident = 1). paper_ columns are Table 5 as printed "
             "(config/reference/paper/table5_energy_flux.csv). Ours use E = H^2 Cg per component: "
             "E_reflected = (Hr/Hi)^2, E_transmitted = (Ht1/Hi)^2 + Cg(2w)/Cg(w) (Ht2/Hi)^2, "
-            "E_loss = 1 - E_reflected - E_transmitted, with Hi the separated (two-point) incident "
+            "E_loss = 1 - E_reflected - E_transmitted, with Hi the separated (three-gauge) incident "
             "height, sph_Hi_cm; the paper does not state its normalisation, this one reproduces "
             "every row of Table 5 from Table 4 within 0.01 (NOTES.md). diff_ = ours - paper. "
             + _spacing_text(immersion))
@@ -297,7 +297,7 @@ def length_frame(length):
         "paper_mass_kg": _paper_mass(lf, [700.0] * len(lf)),
         "Hi_cm": _values(sub, "incident_height", CM),
         "Hr_cm": _values(sub, "reflected_height", CM),
-        "Hr_3g_cm": _values(sub, "reflected_height_3g", CM),
+        "Hr_2p_cm": _values(sub, "reflected_height_2p", CM),
         "Ht1_cm": _values(sub, "transmitted_height_1", CM),
         "Ht2_cm": _values(sub, "transmitted_height_2", CM),
         "Ct1": _values(sub, "ct1"),
@@ -318,8 +318,8 @@ def table_length(length, csv_path, md_path):
             "(results/<profile>/studies/length.nc) and there is no paper column; paper_mass_kg is "
             "the body's mass from Table 3. The paper names lf/L = 0.09, 0.41 and 0.63; the points "
             "0.26, 0.38, 0.50, 0.52 (lf = 0.40, 0.58, 0.77, 0.80 m at T = 1.0 s) are inferred from "
-            "Table 3 (NOTES.md). Hi, Hr are the two-point separated incident and reflected heights, "
-            "Hr_3g the three-gauge one, Ht1, Ht2 the transmitted harmonics at W3, Ct1 = Ht1 / 8 cm, "
+            "Table 3 (NOTES.md). Hi, Hr are the three-gauge separated incident and reflected heights, "
+            "Hr_2p the two-point one, Ht1, Ht2 the transmitted harmonics at W3, Ct1 = Ht1 / 8 cm, "
             "reflection_coefficient = Hr/Hi, E_ the energy fluxes normalised by the incident flux. "
             + _spacing_text(length))
     return _write(df, src, "Relative-length study: wave heights against lf/L", text, csv_path, md_path)
@@ -359,7 +359,7 @@ def table_density(density, csv_path, md_path):
     text = ("Density study (paper Sec. 5, Figs. 14-15): floating box, lf = 0.63 m, T = 1.0 s, d1 = 10 cm, "
             "per body density (kg/m3; paper_mass_kg from Table 3). The paper shows these results only "
             "as graphs and prints no numbers, so every value here is ours (results/<profile>/studies/"
-            "density.nc). Hr two-point reflected height, Ht1, Ht2 transmitted harmonics at W3, "
+            "density.nc). Hr three-gauge reflected height, Ht1, Ht2 transmitted harmonics at W3, "
             "Ct1 = Ht1 / 8 cm; sway and roll extremes from the initial position (m, rad) and their "
             "ranges max - min; heave_trough_crest / heave_trough_trough: mean over steady periods of "
             "the lowest heave in the half period with sway above / below its mean (the paper's first "
@@ -587,7 +587,7 @@ def conclusions(immersion, length, density, md_path):
         "# The paper's conclusions, tested on this reproduction\n\n"
         + "\n\n".join(f"_{study_source_line(ds)}_" for ds in (immersion, length, density)) + "\n\n"
         "Each of the paper's four conclusions (Sec. 5, Conclusions) is turned into a test on the "
-        "study datasets (two-point Hr, first-harmonic Ht1 at W3; heights in cm). The verdict is "
+        "study datasets (three-gauge Hr, first-harmonic Ht1 at W3; heights in cm). The verdict is "
         f"'{REPRODUCED}' when every part of the test holds on our numbers, '{NOT_REPRODUCED}' when "
         f"one fails, and '{UNDECIDED}' when a number it needs is NaN or a study point is missing "
         "(e.g. a smoke run). Where the paper prints numbers (Tables 4 and 6, for conclusions 1 and 2) "
