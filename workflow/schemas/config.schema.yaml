@@ -76,6 +76,7 @@ properties:
       W4_to_damping: {type: number, minimum: 0, description: "m between W4 and the damping zone"}
       damping_length: {type: number, exclusiveMinimum: 0, description: "damping zone length, in L"}
       steady_periods: {type: integer, minimum: 1, description: "steady periods at every gauge"}
+      fixed_density_diffusion: {type: number, minimum: 0, maximum: 1, description: "delta-SPH coefficient of the fixed-body cases"}
       snapshot_periods_before_end: {type: number, minimum: 0, description: "snapshots start this many T before the end"}
       studies:
         type: object

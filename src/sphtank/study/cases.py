@@ -133,6 +133,10 @@ def scene_overrides(case: StudyCase, study_cfg, base_doc, dx=None):
             {"name": "leeward", "body": "box", "fairlead": [round(x_l, 4), round(y_b, 4)], "angle": 60, "stiffness": k}]
     else:
         body.update(motion="fixed")
+        # a fixed top near the still water level carries a film one or two particles thick
+        # that, without density diffusion, loses density until the run stops (measured at
+        # dx = 0.02: d1 = 2 cm fails at 0.46 s); fixed bodies take validation case 1's delta-SPH
+        doc["numerics"] = {"density_diffusion": study_cfg.get("fixed_density_diffusion", 0.0)}
     doc["bodies"] = [body]
     return doc
 
