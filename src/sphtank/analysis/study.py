@@ -88,6 +88,8 @@ def analyse_case(run, scene, wave_height=None, window=None):
     H = wm.wave_height if wave_height is None else wave_height
     window = steady_window(scene) if window is None else tuple(window)
     t = run.time.values
+    if str(run.attrs.get("status", "completed")) != "completed" and t[-1] < window[1] - 1e-9:
+        return _short_record(run, scene, H, window)  # stopped before the end: no steady record
     if min(window[1], t[-1] + np.median(np.diff(t))) - window[0] < T * (1 - 1e-9):
         return _short_record(run, scene, H, window)
     gx = dict(zip(run.gauge.values.tolist(), run.gauge_x.values.tolist()))
@@ -181,7 +183,8 @@ def _short_record(run, scene, H, window):
     ds.attrs.update(wave_height_m=float(H), wave_period_s=float(scene.wavemaker.wave_period),
                     depth_m=float(scene.water.depth),
                     structure="floating" if scene.bodies[0].motion == "free" else "fixed",
-                    note=f"record shorter than one period of {scene.wavemaker.wave_period:g} s: not analysed")
+                    note=(f"record shorter than one period of {scene.wavemaker.wave_period:g} s after the "
+                          f"steady-window start: not analysed (run status: {run.attrs.get('status', '?')})"))
     return ds
 
 
