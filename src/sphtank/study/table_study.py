@@ -191,6 +191,12 @@ _OURS = ("sph_ values are ours (results/<profile>/studies/{study}.nc), diff_ = o
          "second harmonic transmitted heights at W3, Ct1 = Ht1 / H with H = 8 cm nominal.")
 
 
+def _write_floating(frame, immersion, title, text, csv_path, md_path):
+    """A table of the floating rows of the immersion study, written with its provenance."""
+    src = study_source_line(_floating(immersion), "structure floating")
+    return _write(frame(immersion), src, title, text, csv_path, md_path)
+
+
 # --- Table 4 -----------------------------------------------------------------------------
 
 def table4_frame(immersion):
@@ -203,15 +209,14 @@ def table4_frame(immersion):
 
 def table4(immersion, csv_path, md_path):
     """Write Table 4 (floating body, immersion study) as CSV and Markdown; returns it."""
-    df = table4_frame(immersion)
-    src = study_source_line(_floating(immersion), "structure floating")
     text = ("Table 4 of the paper (floating moored box, lf = 0.63 m, T = 1.0 s, density 700 kg/m3) "
             "per immersion d1 (cm, negative = top face above the still water level). paper_ columns "
             "are Table 4 as printed (config/reference/paper/table4_floating_immersion.csv); "
             + _OURS.format(study="immersion") + " sph_Hr_2p_cm is the two-point (Goda & Suzuki, "
             "W1-W2, the paper's method) reflected height and sph_Hi_cm / sph_Hi_2p_cm the separated incident heights; "
             "the paper prints none of these. " + _spacing_text(immersion))
-    return _write(df, src, "Table 4: floating body, wave heights against immersion d1", text, csv_path, md_path)
+    return _write_floating(table4_frame, immersion, "Table 4: floating body, wave heights against immersion d1",
+                           text, csv_path, md_path)
 
 
 # --- Table 5 -----------------------------------------------------------------------------
@@ -226,8 +231,6 @@ def table5_frame(immersion):
 
 def table5(immersion, csv_path, md_path):
     """Write Table 5 (energy fluxes, floating body) as CSV and Markdown; returns it."""
-    df = table5_frame(immersion)
-    src = study_source_line(_floating(immersion), "structure floating")
     text = ("Table 5 of the paper: reflected, transmitted and lost energy flux of the floating body, "
             "normalised by the incident flux (E_incident = 1). paper_ columns are Table 5 as printed "
             "(config/reference/paper/table5_energy_flux.csv). Ours use E = H^2 Cg per component: "
@@ -236,7 +239,8 @@ def table5(immersion, csv_path, md_path):
             "height, sph_Hi_cm; the paper does not state its normalisation, this one reproduces "
             "every row of Table 5 from Table 4 within 0.01 (NOTES.md). diff_ = ours - paper. "
             + _spacing_text(immersion))
-    return _write(df, src, "Table 5: floating body, energy fluxes against immersion d1", text, csv_path, md_path)
+    return _write_floating(table5_frame, immersion, "Table 5: floating body, energy fluxes against immersion d1",
+                           text, csv_path, md_path)
 
 
 # --- Table 6 -----------------------------------------------------------------------------
