@@ -127,7 +127,7 @@ def test_a_damping_zone_edit_reruns_the_cases_it_touches_and_nothing_else(smoke_
     cfg = yaml.safe_load((smoke_tree / "config" / "config.yaml").read_text())
     cfg["study"]["damping_length"] = 1.6
     edited = smoke_tree / "edited.yaml"
-    edited.write_text(yaml.safe_dump(cfg))
+    edited.write_text(yaml.safe_dump(cfg, sort_keys=False))  # Snakemake compares params by their repr
     jobs = planned_jobs("--configfile", str(edited), "--config", "profile=smoke", cwd=smoke_tree)
     ran = {r for r, _ in jobs}
     runs = [o for r, o in jobs if r == "run_case"]
