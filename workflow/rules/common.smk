@@ -31,6 +31,7 @@ STUDY = config.get("study")
 STUDY_CASES = _study.study_cases(STUDY) if STUDY else {}
 STUDY_MEMBERS = _study.study_members(STUDY) if STUDY else {}
 STUDY_BASE = f"config/cases/{STUDY['base']}.yaml" if STUDY else None
+STUDY_BASE_DOC = _yaml.safe_load(Path(STUDY_BASE).read_text()) if STUDY else None
 
 
 def case_overrides(w):
@@ -38,7 +39,7 @@ def case_overrides(w):
     profile = config["profiles"][w.profile]
     if w.case not in STUDY_CASES:
         return profile
-    base = _yaml.safe_load(Path(STUDY_BASE).read_text())
+    base = STUDY_BASE_DOC
     dx = profile.get("numerics", {}).get("dx")
     case = STUDY_CASES[w.case]
     out = _merge(_study.scene_overrides(case, STUDY, base, dx=dx), profile)
@@ -51,8 +52,7 @@ def case_overrides(w):
 def case_wave(case):
     """The calibrated wave (a key of config waves) whose stroke a case's paddle uses, or None."""
     if case in STUDY_CASES:
-        base = _yaml.safe_load(Path(STUDY_BASE).read_text())
-        return _study.wave_name(STUDY_CASES[case], config["waves"], base["wavemaker"]["wave_height"])
+        return _study.wave_name(STUDY_CASES[case], config["waves"], STUDY_BASE_DOC["wavemaker"]["wave_height"])
     return config.get("calibrated_cases", {}).get(case)
 
 

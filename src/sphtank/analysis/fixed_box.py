@@ -32,12 +32,11 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
     etas = [run.elevation.sel(gauge=n).values for n in upstream]
     two = goda_suzuki(t, etas[0], etas[1], xs[0], xs[1], T, depth, window=window)
     three = mansard_funke(t, etas, xs, T, depth, window=window) if len(upstream) >= 3 else None
-    x_face = represented_bounds(scene, 0)[0]
-    decayed = decaying_separation(t, etas, xs, T, depth, x_face, window=window) if len(upstream) >= 3 else None
-    a_i = two.incident_amplitude
-    trans = harmonic(t, run.elevation.sel(gauge=downstream).values, T, window=window)
     # the outline the particles represent (at dx = 0.02 the 0.63 x 0.15 box is 0.64 x 0.16)
     x0, x1, y0, y1 = represented_bounds(scene, 0)
+    decayed = decaying_separation(t, etas, xs, T, depth, x0, window=window) if len(upstream) >= 3 else None
+    a_i = two.incident_amplitude
+    trans = harmonic(t, run.elevation.sel(gauge=downstream).values, T, window=window)
     theory = mei_black.solve(depth, x1 - x0, T, draft=depth - y0, n_modes=n_modes, rho=rho, g=g,
                              amplitude=a_i)
     omega = 2.0 * np.pi / T

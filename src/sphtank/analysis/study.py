@@ -159,11 +159,17 @@ def analyse_case(run, scene, wave_height=None, window=None):
     ds["tension_mean"] = xr.DataArray(tension_mean, dims="line", attrs={"units": "N/m", "long_name": "mean line tension in the window"})
     ds["spacing_warning"] = xr.DataArray(two.warning, attrs={"long_name": "two-point spacing warning (W1-W2)"})
     ds["spacing_warning_3g"] = xr.DataArray(three.warning, attrs={"long_name": "three-gauge layout warning"})
-    ds.attrs.update({k: run.attrs[k] for k in ("case", "git_commit", "git_dirty", "sphtank_version", "dx_m")
-                     if k in run.attrs})
-    ds.attrs.update(wave_height_m=float(H), wave_period_s=float(T), depth_m=float(depth),
-                    structure="floating" if floating else "fixed")
+    ds.attrs.update(_case_attrs(run, scene, H))
     return ds
+
+
+def _case_attrs(run, scene, H):
+    """The attributes of a case's analysis: the run's provenance and the case's wave."""
+    out = {k: run.attrs[k] for k in ("case", "git_commit", "git_dirty", "sphtank_version", "dx_m") if k in run.attrs}
+    out.update(wave_height_m=float(H), wave_period_s=float(scene.wavemaker.wave_period),
+               depth_m=float(scene.water.depth),
+               structure="floating" if scene.bodies[0].motion == "free" else "fixed")
+    return out
 
 
 def _short_record(run, scene, H, window):
@@ -178,11 +184,7 @@ def _short_record(run, scene, H, window):
         ds[k] = xr.DataArray(np.full(len(LINES), nan), dims="line")
     ds["spacing_warning"] = xr.DataArray("")
     ds["spacing_warning_3g"] = xr.DataArray("")
-    ds.attrs.update({k: run.attrs[k] for k in ("case", "git_commit", "git_dirty", "sphtank_version", "dx_m")
-                     if k in run.attrs})
-    ds.attrs.update(wave_height_m=float(H), wave_period_s=float(scene.wavemaker.wave_period),
-                    depth_m=float(scene.water.depth),
-                    structure="floating" if scene.bodies[0].motion == "free" else "fixed",
+    ds.attrs.update(_case_attrs(run, scene, H),
                     note=(f"record shorter than one period of {scene.wavemaker.wave_period:g} s after the "
                           f"steady-window start: not analysed (run status: {run.attrs.get('status', '?')})"))
     return ds
@@ -210,13 +212,6 @@ def fixed_theory(scene, n_modes=80):
     else:
         sol = mei_black.solve(depth, x1 - x0, T, top=depth - y1, bottom=depth - y0, n_modes=n_modes)
     return float(sol.K_R), float(sol.K_T)
-
-
-SERIES = {  # run.nc variable -> (study variable, extra dims after time)
-    "elevation": ("elevation", ("gauge",)),
-    "pressure": ("pressure", ("probe",)),
-    "line_tension": ("line_tension", ("line",)),
-}
 
 
 def _case_series(run, time):
