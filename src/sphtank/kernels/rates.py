@@ -226,6 +226,10 @@ def step_limits(ax, ay, vx, vy, cs, mu_max, kind, gx, gy):
 # ----------------------------------------------------------------------------- fast kernel
 LIST_PAD = 8  # neighbour lists are padded (with the particle itself) to a multiple of this
 FASTMATH = {"nnan", "ninf", "nsz", "arcp", "contract", "reassoc"}
+# The list kernels read j = nbr[i, jj] & INDEX_MASK: the mask tells LLVM that j is not
+# negative, which drops numba's wrap-around test and lets the vector gathers use 32-bit
+# indices (rates 2.8 -> 2.1 ms on the 43.8k still-water tank, 2 threads).
+INDEX_MASK = 0x7FFFFFFF
 
 
 @njit(cache=True, parallel=True)
@@ -291,7 +295,7 @@ def _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, nb, k):
     a_y = 0.0
     mum = 0.0
     for jj in range(nb):
-        j = nbr[i, jj]
+        j = nbr[i, jj] & INDEX_MASK
         dx = xi - x[j]
         dy = yi - y[j]
         r2 = dx * dx + dy * dy
@@ -312,7 +316,7 @@ def _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, nb, k):
         m2 = mu * mu * inside
         m4 = m2 * m2
         mum += m4 * m4
-    return d_rho, a_x, a_y, mum ** 0.125
+    return d_rho, a_x, a_y, np.sqrt(np.sqrt(np.sqrt(mum)))  # not pow: 2.1 -> 1.8 ms
 
 
 @njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
@@ -327,7 +331,7 @@ def _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, k):
     s_y = 0.0
     dd = 0.0
     for jj in range(nb):
-        j = nbr[i, jj]
+        j = nbr[i, jj] & INDEX_MASK
         dx = xi - x[j]
         dy = yi - y[j]
         r2 = dx * dx + dy * dy
@@ -396,7 +400,7 @@ def _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, cnt, n_mov, k, drh
         xi = x[i]
         yi = y[i]
         for jj in range(cnt):
-            j = nbr[i, jj]
+            j = nbr[i, jj] & INDEX_MASK
             kj = kind[j]
             if kj != FLUID and kj < BODY:
                 continue
