@@ -46,6 +46,15 @@ fixed_box:
 case2:
   window: [8.0, 20.0]
 
+# Run time against error (`snakemake --cores 2 benchmark`, sphtank.accuracy): per profile,
+# every metric (hydrostatic, waves at 2 L and 4 L, case-1 probes, heave decay) at each dx
+# with the defaults, one numerical change at a time (integrators, c0 = 20 sqrt(g d), the
+# boundary corrections) at the dx of vary_at, and a short hydrostatic run at short_dx.
+benchmark:
+  quick: {dx: [0.04, 0.02, 0.01], vary_at: [0.04, 0.02], short_dx: 0.005}
+  paper: {dx: [0.04, 0.02, 0.01], vary_at: [0.04, 0.02, 0.01], short_dx: 0.005}
+  smoke: {dx: [0.04], vary_at: [], metrics: [hydrostatic, heave_decay]}
+
 # The parameter study (paper Sec. 5, NOTES.md).  Every case is generated from these lists
 # (sphtank.study.cases); a case two studies share (lf 0.63 m, T 1.0 s, d1 10 cm, 700 kg/m3,
 # floating) runs once.  Lengths in m, periods in s, densities in kg/m3.

@@ -1,4 +1,38 @@
-# Benchmarks (issue "Fast and accurate"): the stress table.  `snakemake --cores 2 benchmark`.
+# Benchmarks (issue "Fast and accurate"): run time against error and the stress table.
+# `snakemake --cores 2 benchmark`.
+
+
+rule benchmark_run:
+    """One run of the run-time-against-error benchmark: wall time and error (one JSON row)."""
+    input:
+        "src/sphtank/accuracy.py",
+    output:
+        "results/{profile}/benchmark/runs/{run}.json",
+    params:
+        solver=SOLVER_HASH,
+        run=lambda w: benchmark_runs(w.profile)[w.run],
+    log:
+        "results/{profile}/logs/benchmark_run/{run}.log",
+    threads: 2
+    script:
+        "../scripts/benchmark_run.py"
+
+
+rule benchmark_accuracy:
+    """The benchmark CSV, the convergence orders and the Pareto figure."""
+    input:
+        lambda w: expand("results/{profile}/benchmark/runs/{run}.json", profile=w.profile,
+                         run=benchmark_runs(w.profile)),
+    output:
+        csv="results/{profile}/benchmark/accuracy.csv",
+        orders="results/{profile}/benchmark/convergence.csv",
+        md="results/{profile}/benchmark/accuracy.md",
+        fig="results/{profile}/benchmark/fig_accuracy_pareto.png",
+    log:
+        "results/{profile}/logs/benchmark_accuracy.log",
+    script:
+        "../scripts/benchmark_accuracy.py"
+
 
 rule benchmark_stress:
     input:
@@ -20,3 +54,4 @@ rule benchmark_stress:
 rule benchmark:
     input:
         f"results/{PROFILE}/benchmark/stress.csv",
+        f"results/{PROFILE}/benchmark/accuracy.csv",

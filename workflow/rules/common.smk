@@ -13,7 +13,7 @@ def solver_hash():
     h = hashlib.sha256()
     root = Path(workflow.basedir) / "src" / "sphtank"
     for p in sorted(root.rglob("*.py")) + sorted(root.rglob("*.yaml")):
-        if "study" in p.parts or "analysis" in p.parts or p.name in ("bench.py", "cli.py", "stress.py"):
+        if "study" in p.parts or "analysis" in p.parts or p.name in ("bench.py", "cli.py", "stress.py", "accuracy.py"):
             continue  # tables, figures, the benchmark and the command line do not change a run
         h.update(p.read_bytes())
     return h.hexdigest()[:16]
@@ -95,3 +95,16 @@ def figure_snapshot_cases(figure):
     rows = STUDY_MEMBERS[study]
     key = list(rows[0][0])[0]
     return [min(rows, key=lambda r: abs(r[0][key] - v))[1].name for v in wanted]
+
+
+# The run-time-against-error benchmark's runs (sphtank.accuracy), by name, per profile.
+from sphtank import accuracy as _accuracy
+
+
+def benchmark_runs(profile):
+    spec = config.get("benchmark", {}).get(profile)
+    if not spec:
+        return {}
+    runs = _accuracy.plan(spec["dx"], spec.get("vary_at", []), spec.get("short_dx"),
+                          tuple(spec.get("metrics", _accuracy.METRICS)))
+    return {r["name"]: r for r in runs}

@@ -1,0 +1,321 @@
+"""Run time against error (issue "Fast and accurate", item 1): one run per (metric,
+resolution, numerical choice), its wall time and its error against a reference.
+
+Metrics, each on a scene built from config/cases:
+- ``hydrostatic``: still water (2 m of the case-2 tank, 0.6 m deep); the error is the
+  larger of |p/(rho0 g (d - y)) - 1| at 0.1 m and 0.3 m above the bed, each averaged over
+  the last second (the last half second in a short run: the column rings with period
+  4 d / c0).
+- ``waves``: the empty tank of case 2 made long enough for gauges at 2 L and 4 L from the
+  paddle (T = 1.0 s, H = 0.046 m, Biesel's stroke, no calibration); the error is the larger
+  of |H/H_target - 1| at the two gauges (first harmonic over the steady periods); the
+  phase error is the measured phase lag between them minus linear theory's k 2 L, rad.
+- ``fixed_box``: validation case 1 (fixed_box.yaml, 14 s); the error is the mean over the
+  nine probes of |first-harmonic amplitude / Mei & Black - 1|, the theory taken at the
+  measured incident amplitude (sphtank.analysis.fixed_box.compare).
+- ``heave_decay``: a free box (0.40 m x 0.15 m, density 700) released 25 mm above its
+  draft; the error is |T_heave / T_linear - 1| with T_heave between the first two heave
+  troughs and T_linear from theory/radiation.py for the outline the particles represent.
+
+Numerical choices: the defaults of the scene files (Verlet, c0 = 10 sqrt(g d), the
+mean-hydrostatic boundary correction) and one change at a time: the symplectic and
+predictor-corrector schemes, c0 = 20 sqrt(g d), the Shepard and complement corrections.
+"""
+from __future__ import annotations
+
+import math
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from . import config, simulation
+from .analysis.harmonics import harmonic
+from .theory import linear_waves, radiation
+
+CASES = Path(__file__).resolve().parents[2] / "config" / "cases"
+METRICS = ("hydrostatic", "waves", "fixed_box", "heave_decay")
+DEFAULT = {"integrator": "verlet", "sound_speed_coefficient": 10.0, "boundary_correction": "mean_hydrostatic"}
+VARIATIONS = (("integrator", "symplectic"), ("integrator", "predictor_corrector"),
+              ("sound_speed_coefficient", 20.0), ("boundary_correction", "shepard"),
+              ("boundary_correction", "complement"))
+RHO0, G, DEPTH = 1000.0, 9.81, 0.6
+WAVE_T, WAVE_H = 1.0, 0.046
+PADDLE_X = 0.2
+
+
+def choice_tag(choice: dict) -> str:
+    return (f"{choice['integrator']}_c{choice['sound_speed_coefficient']:g}_"
+            f"{choice['boundary_correction']}")
+
+
+def plan(dxs, vary_at, short_dx=None, metrics=METRICS):
+    """The runs of one benchmark: every metric at every dx with the defaults, the
+    VARIATIONS at the dx in vary_at, and (short_dx) a short hydrostatic run.  Returns a
+    list of dicts (metric, dx, short, choice, changed, name)."""
+    runs = []
+    for dx in dxs:
+        choices = [(None, dict(DEFAULT))]
+        if any(math.isclose(dx, v) for v in vary_at):
+            choices += [(f"{k}={v}", {**DEFAULT, k: v}) for k, v in VARIATIONS]
+        for changed, choice in choices:
+            for metric in metrics:
+                runs.append({"metric": metric, "dx": float(dx), "short": False, "choice": choice,
+                             "changed": changed or "default"})
+    if short_dx:
+        runs.append({"metric": "hydrostatic", "dx": float(short_dx), "short": True, "choice": dict(DEFAULT),
+                     "changed": "default"})
+    for r in runs:
+        r["name"] = f"{r['metric']}_dx{r['dx']:g}_{choice_tag(r['choice'])}{'_short' if r['short'] else ''}"
+    return runs
+
+
+def _numerics(dx, choice):
+    return {"dx": dx, "integrator": choice["integrator"],
+            "sound_speed_coefficient": choice["sound_speed_coefficient"],
+            "boundary_correction": {"form": choice["boundary_correction"]}}
+
+
+def wave_gauges():
+    """x of the gauges 2 L and 4 L from the paddle, m."""
+    L = linear_waves.wavelength(WAVE_T, DEPTH)
+    return PADDLE_X + 2.0 * L, PADDLE_X + 4.0 * L
+
+
+def scene_for(run):
+    """The Scene of one planned run."""
+    dx, choice, metric = run["dx"], run["choice"], run["metric"]
+    num = _numerics(dx, choice)
+    out = {"snapshot_times": []}
+    if metric == "hydrostatic":
+        return config.load(CASES / "still_water.yaml", {
+            "tank": {"length": 2.0}, "numerics": num, "run": {"duration": 1.0 if run["short"] else 3.0},
+            "output": {**out, "every": 0.005},
+            "probes": [{"name": "p_0.1", "x": 1.0, "y": 0.1}, {"name": "p_0.3", "x": 1.0, "y": 0.3}],
+            "gauges": []})
+    if metric == "waves":
+        L = linear_waves.wavelength(WAVE_T, DEPTH)
+        x2, x4 = wave_gauges()
+        x_damp = x4 + 0.6
+        length = math.ceil((x_damp + 1.5 * L) / 0.04) * 0.04
+        cg = linear_waves.group_speed(WAVE_T, DEPTH)
+        duration = 2.0 * WAVE_T + (x4 - PADDLE_X) / cg + 2.0 * WAVE_T + 4.0 * WAVE_T
+        return config.load(CASES / "wave_tank.yaml", {
+            "tank": {"length": length}, "numerics": num, "run": {"duration": round(duration, 2)},
+            "wavemaker": {"wave_height": WAVE_H, "wave_period": WAVE_T},
+            "damping": {"x_start": x_damp, "length": length - x_damp},
+            "output": {**out, "every": 0.02},
+            "gauges": [{"name": "x2L", "x": x2}, {"name": "x4L", "x": x4}]})
+    if metric == "fixed_box":
+        return config.load(CASES / "fixed_box.yaml", {"numerics": num, "run": {"duration": 14.0},
+                                                      "output": out})
+    if metric == "heave_decay":
+        box = {"name": "box", "center": [3.0, 0.60], "width": 0.40, "height": 0.15, "motion": "free",
+               "density": 700.0}
+        return config.load(CASES / "still_water.yaml", {
+            "tank": {"length": 6.0}, "numerics": num, "run": {"duration": 2.2},
+            "output": {**out, "every": 0.01}, "probes": [], "gauges": [], "bodies": [box]})
+    raise ValueError(f"metric {metric!r}: must be one of {METRICS}")
+
+
+def _hydrostatic_error(run_ds, short):
+    last = run_ds.time >= run_ds.time[-1] - (0.5 if short else 1.0)
+    errs = {}
+    for name, y in (("p_0.1", 0.1), ("p_0.3", 0.3)):
+        mean = float(run_ds.pressure.sel(probe=name).where(last, drop=True).mean())
+        errs[name] = mean / (RHO0 * G * (DEPTH - y)) - 1.0
+    return max(abs(v) for v in errs.values()), {"p_0.1_error": errs["p_0.1"], "p_0.3_error": errs["p_0.3"]}
+
+
+def _wave_error(run_ds, scene):
+    from .calibration import steady_window
+
+    t = run_ds.time.values
+    x2, x4 = wave_gauges()
+    end = float(t[-1])
+    fits = {}
+    for name, x in (("x2L", x2), ("x4L", x4)):
+        t0, _ = steady_window(config.replace(scene, run={"duration": end + 100.0}), x)
+        fits[name] = harmonic(t, run_ds.elevation.sel(gauge=name).values, WAVE_T, window=(t0, end))
+    h2 = 2.0 * fits["x2L"].amplitude[0]
+    h4 = 2.0 * fits["x4L"].amplitude[0]
+    k = 2.0 * math.pi / linear_waves.wavelength(WAVE_T, DEPTH)
+    # harmonic(): eta ~ A cos(w t - phase): a crest arrives later downstream
+    lag = (fits["x4L"].phase[0] - fits["x2L"].phase[0]) - k * (x4 - x2)
+    lag = (lag + math.pi) % (2.0 * math.pi) - math.pi
+    e2, e4 = h2 / WAVE_H - 1.0, h4 / WAVE_H - 1.0
+    return max(abs(e2), abs(e4)), {"H_2L_error": e2, "H_4L_error": e4, "phase_error_rad": lag}
+
+
+def _fixed_box_error(run_ds, scene):
+    from .analysis.fixed_box import compare
+
+    table, waves = compare(run_ds, scene, (8.0, 14.0))
+    ratios = table["ratio"].to_numpy()
+    return float(np.mean(np.abs(ratios - 1.0))), {
+        "probe_ratio_min": float(ratios.min()), "probe_ratio_max": float(ratios.max()),
+        "phase_error_rad": float(np.max(np.abs(table["phase_error_rad"]))),
+        "K_R": waves["K_R_sph_two_point"], "K_T": waves["K_T_sph"]}
+
+
+def _heave_error(run_ds, scene):
+    from .scene import represented_bounds
+
+    t = run_ds.time.values
+    h = run_ds.heave.isel(body=0).values
+    troughs = [i for i in range(1, len(h) - 1) if h[i] < h[i - 1] and h[i] <= h[i + 1] and t[i] > 0.2]
+    if len(troughs) < 2:
+        return math.nan, {"heave_period_s": math.nan}
+    times = []
+    for i in troughs[:2]:
+        a, b, c = h[i - 1], h[i], h[i + 1]
+        times.append(t[i] + 0.5 * (t[1] - t[0]) * (a - c) / (a - 2 * b + c))
+    period = times[1] - times[0]
+    x0, x1, _, _ = represented_bounds(scene, 0)
+    mass = scene.bodies[0].mass
+    theory = radiation.heave_natural_period(DEPTH, x1 - x0, mass / (RHO0 * (x1 - x0)), mass)
+    return abs(period / theory - 1.0), {"heave_period_s": period, "heave_period_theory_s": theory}
+
+
+def measure(run, work_dir=None):
+    """Run one planned run; return its CSV row (wall time of the time loop, s; error)."""
+    from .model import Model
+
+    scene = scene_for(run)
+    warm = Model(scene)  # load the compiled kernels outside the timed loop
+    for _ in range(2):
+        warm.advance(warm.prepare())
+    del warm
+    with tempfile.TemporaryDirectory(dir=work_dir) as tmp:
+        sim = simulation.from_scene(scene, tmp)
+        t0 = time.perf_counter()
+        status = "finished"
+        try:
+            sim.run()
+        except simulation.InstabilityError as exc:
+            status = f"stopped: {exc}"
+        wall = time.perf_counter() - t0
+        m = sim.model
+        row = {"name": run["name"], "metric": run["metric"], "dx_m": run["dx"], "short": run["short"],
+               "changed": run["changed"], **run["choice"], "particles": int(m.p.n), "steps": int(m.steps),
+               "simulated_s": round(m.time, 4), "wall_s": round(wall, 2), "status": status}
+        if status != "finished":
+            row["error"] = math.nan
+            return row
+        ds = xr.open_dataset(Path(tmp) / "run.nc", engine="netcdf4").load()
+    if run["metric"] == "hydrostatic":
+        err, extra = _hydrostatic_error(ds, run["short"])
+    elif run["metric"] == "waves":
+        err, extra = _wave_error(ds, scene)
+    elif run["metric"] == "fixed_box":
+        err, extra = _fixed_box_error(ds, scene)
+    else:
+        err, extra = _heave_error(ds, scene)
+    row["error"] = err
+    row.update(extra)
+    return row
+
+
+def pareto_front(wall, error):
+    """Indices of the runs no other run beats in both wall time and error (ascending wall)."""
+    wall = np.asarray(wall, dtype=float)
+    error = np.asarray(error, dtype=float)
+    ok = np.flatnonzero(np.isfinite(wall) & np.isfinite(error))
+    front = []
+    best = math.inf
+    for i in ok[np.lexsort((error[ok], wall[ok]))]:
+        if error[i] < best:
+            front.append(int(i))
+            best = error[i]
+    return front
+
+
+def convergence_orders(rows):
+    """Observed order p per metric from the default runs at three or more dx: the slope of
+    log(error) against log(dx) by least squares (error ~ C dx^p)."""
+    out = []
+    for metric in METRICS:
+        pts = sorted((r["dx_m"], r["error"]) for r in rows
+                     if r["metric"] == metric and r["changed"] == "default" and not r["short"]
+                     and np.isfinite(r["error"]) and r["error"] > 0)
+        if len(pts) < 2:
+            continue
+        dx = np.log([p[0] for p in pts])
+        err = np.log([p[1] for p in pts])
+        slope = float(np.polyfit(dx, err, 1)[0])
+        out.append({"metric": metric, "dx_m": " ".join(f"{p[0]:g}" for p in pts),
+                    "error": " ".join(f"{p[1]:.4g}" for p in pts), "observed_order": round(slope, 2)})
+    return out
+
+
+
+MARKERS = {"default": "o", "integrator=symplectic": "s", "integrator=predictor_corrector": "D",
+           "sound_speed_coefficient=20.0": "^", "boundary_correction=shepard": "v",
+           "boundary_correction=complement": "P"}
+
+
+def report(rows, csv_path, orders_path, md_path, fig_path, source):
+    """Write the benchmark CSV (one row per run), the observed orders, a Markdown
+    summary (defaults and the Pareto front per metric) and the figure of error against
+    wall time with each metric's Pareto front."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import pandas as pd
+
+    from .output import write_text
+    from .study.style import footer, save_png
+
+    df = pd.DataFrame(rows).sort_values(["metric", "dx_m", "changed"]).reset_index(drop=True)
+    write_text(f"# {source}\n" + df.to_csv(index=False), csv_path)
+    orders = pd.DataFrame(convergence_orders(rows))
+    write_text(f"# {source}\n" + orders.to_csv(index=False), orders_path)
+    lines = [f"# Run time against error", "", f"Source: {source}", "",
+             "Error per metric (sphtank.accuracy): hydrostatic = max |p/p_hyd - 1| at 0.1 and 0.3 m; "
+             "waves = max |H/H_target - 1| at 2 L and 4 L; fixed_box = mean |probe amplitude / "
+             "Mei & Black - 1|; heave_decay = |T/T_linear - 1|.", ""]
+    metrics = [m for m in METRICS if m in set(df.metric)]
+    fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics), 4.0), squeeze=False)
+    colours = {dx: c for dx, c in zip(sorted(set(df.dx_m), reverse=True), plt.cm.viridis(np.linspace(0.0, 0.85, 8)))}
+    for ax, metric in zip(axes[0], metrics):
+        sub = df[df.metric == metric].reset_index(drop=True)
+        front = pareto_front(sub.wall_s, sub.error)
+        for _, r in sub.iterrows():
+            ax.scatter(r.wall_s, r.error, color=colours[r.dx_m], marker=MARKERS.get(r.changed, "x"),
+                       s=36, edgecolor="k" if r.short else "none", zorder=3)
+        if front:
+            f = sub.loc[front]
+            ax.step(f.wall_s, f.error, where="post", color="0.3", lw=1.0, zorder=2)
+            ax.scatter(f.wall_s, f.error, s=110, facecolor="none", edgecolor="crimson", zorder=4)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall time of the run, s (2 threads)")
+        ax.set_ylabel("error")
+        ax.set_title(metric)
+        ax.grid(True, which="both", lw=0.3)
+        lines += [f"## {metric}", "", "| run | dx m | wall s | error | on the front |", "|---|---|---|---|---|"]
+        for i, r in sub.sort_values(["dx_m", "wall_s"], ascending=[False, True]).iterrows():
+            lines.append(f"| {r.changed}{' (short)' if r.short else ''} | {r.dx_m:g} | {r.wall_s:.1f} | "
+                         f"{r.error:.4g} | {'yes' if i in front else ''} |")
+        lines.append("")
+    handles = [plt.Line2D([], [], ls="", marker=m, color="0.4", label=k) for k, m in MARKERS.items()
+               if k in set(df.changed)]
+    handles += [plt.Line2D([], [], ls="", marker="o", color=c, label=f"dx = {dx:g} m") for dx, c in colours.items()]
+    handles.append(plt.Line2D([], [], ls="", marker="o", mfc="none", mec="crimson", ms=10, label="Pareto front"))
+    fig.legend(handles=handles, loc="upper center", ncol=min(len(handles), 6), fontsize=7, frameon=False)
+    footer(fig, source)
+    fig.tight_layout(rect=(0, 0.04, 1, 0.86))
+    save_png(fig, fig_path)
+    plt.close(fig)
+    if len(orders):
+        lines += ["## Observed convergence order (default choices)", "",
+                  "| metric | dx m | error | order |", "|---|---|---|---|"]
+        lines += [f"| {o.metric} | {o.dx_m} | {o.error} | {o.observed_order} |" for o in orders.itertuples()]
+    write_text("\n".join(lines) + "\n", md_path)
+    return df
+
+
+__all__ = ["plan", "scene_for", "measure", "pareto_front", "convergence_orders", "report", "METRICS"]

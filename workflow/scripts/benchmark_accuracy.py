@@ -1,0 +1,14 @@
+"""benchmark_accuracy: the benchmark's runs -> CSV, convergence orders, Markdown, Pareto figure."""
+import json
+import logging
+
+from sphtank import accuracy
+from sphtank.output import provenance
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+rows = [json.loads(open(p).read()) for p in snakemake.input]
+prov = provenance()
+source = (f"sphtank.accuracy, profile {snakemake.wildcards.profile}, {len(rows)} runs, commit "
+          f"{prov['git_commit'][:10]}{' (dirty)' if prov['git_dirty'] else ''}, {prov.get('cpu', '')}")
+accuracy.report(rows, snakemake.output.csv, snakemake.output.orders, snakemake.output.md,
+                snakemake.output.fig, source)
