@@ -101,7 +101,7 @@ def scene_for(run):
         x_damp = x4 + 0.6
         length = math.ceil((x_damp + 1.5 * L) / 0.04) * 0.04
         cg = linear_waves.group_speed(WAVE_T, DEPTH)
-        duration = 2.0 * WAVE_T + (x4 - PADDLE_X) / cg + 2.0 * WAVE_T + 4.0 * WAVE_T
+        duration = 2.0 * WAVE_T + (x4 - PADDLE_X) / cg + 2.0 * WAVE_T + 5.0 * WAVE_T  # 5 steady periods
         return config.load(CASES / "wave_tank.yaml", {
             "tank": {"length": length}, "numerics": num, "run": {"duration": round(duration, 2)},
             "wavemaker": {"wave_height": WAVE_H, "wave_period": WAVE_T},
