@@ -64,6 +64,31 @@ def provenance(scene=None) -> dict:
     return attrs
 
 
+# What a run's result must say of how it was made (issue "Robust"): carried from run.nc
+# into every analysis, study dataset and table derived from it.
+RUN_PROVENANCE = ("sphtank_version", "git_commit", "git_dirty", "numpy_version", "numba_version",
+                  "numba_threads", "cpu", "scene_hash", "scene_yaml", "wall_time_s", "steps")
+
+
+def run_provenance(attrs) -> dict:
+    """The RUN_PROVENANCE entries of a run.nc's attributes (those present)."""
+    return {k: attrs[k] for k in RUN_PROVENANCE if k in attrs}
+
+
+def provenance_comment(attrs, yaml=True, prefix="# ") -> str:
+    """'# provenance: ...' (and '# scene: ...' lines holding the scene YAML) for the head of
+    a CSV table derived from one run; prefix "" gives the plain lines (Markdown)."""
+    a = attrs
+    line = (f"{prefix}provenance: sphtank {a.get('sphtank_version', '?')}, commit {str(a.get('git_commit', '?'))[:10]}"
+            f"{' (dirty)' if int(a.get('git_dirty', 0)) else ''}, scene {a.get('scene_hash', '?')}, "
+            f"numpy {a.get('numpy_version', '?')}, numba {a.get('numba_version', '?')}, "
+            f"{a.get('numba_threads', '?')} threads, {float(a.get('wall_time_s', float('nan'))):.0f} s wall, "
+            f"{a.get('steps', '?')} steps, CPU {a.get('cpu', '?')}\n")
+    if yaml and a.get("scene_yaml"):
+        line += "".join(f"{prefix}scene: {row}\n" for row in str(a["scene_yaml"]).rstrip().splitlines())
+    return line
+
+
 def write_netcdf(ds, path: str | Path, encoding: dict | None = None) -> Path:
     """Write a dataset to a temporary name beside ``path`` and rename it when complete,
     so that an interrupted write never leaves a file that looks finished."""

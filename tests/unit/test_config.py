@@ -93,3 +93,36 @@ def test_a_wave_within_both_limits_does_not_warn(load_case):
     with warnings.catch_warnings():
         warnings.simplefilter("error", config.SceneWarning)
         load_case("wave_tank")
+
+
+@pytest.mark.parametrize("overrides, case, match", [
+    ({"tank": {"length": 0.0}}, "still_water", r"tank.length = 0.0: must be > 0"),
+    ({"water": {"depth": -0.1}}, "still_water", r"water.depth = -0.1: must be > 0"),
+    ({"wavemaker": {"wave_period": 0.0}}, "wave_tank", r"wavemaker.wave_period = 0.0: must be > 0"),
+    ({"run": {"duration": 0.0}}, "still_water", r"run.duration = 0.0: must be > 0"),
+    ({"bodies": [{"name": "b", "center": [7.5, 0.4], "width": 0.4, "height": 0.15}]}, "still_water",
+     r"bodies\[0\] \(b\): spans x = 7.3 .. 7.7 m; must lie inside the tank"),
+    ({"bodies": [{"name": "b", "center": [0.1, 0.4], "width": 0.4, "height": 0.15}]}, "still_water",
+     r"bodies\[0\] \(b\): spans x = -0.1 .. 0.3 m; must lie inside the tank, 2 dx from its walls"),
+    ({"probes": [{"name": "p", "x": 8.0, "y": 0.1}]}, "still_water",
+     r"probes\[0\] \(p\) at \(8.0, 0.1\): outside the tank; must have 0 <= x <= 7.0"),
+])
+def test_more_bad_input_fails_before_compute_naming_the_key(load_case, overrides, case, match):
+    # (issue "Robust": non-positive sizes and periods, a body outside the tank or overlapping
+    # a wall, a probe outside the tank)
+    with pytest.raises(SceneError, match=match):
+        load_case(case, **overrides)
+
+
+def test_provenance_comment_holds_every_run_key_and_the_scene_yaml():
+    from sphtank.output import provenance_comment
+
+    attrs = {"sphtank_version": "0.1.0", "git_commit": "0123456789abcdef", "git_dirty": 1,
+             "numpy_version": "2.4", "numba_version": "0.68", "numba_threads": 2, "cpu": "Xeon",
+             "scene_hash": "feedc0ffee123456", "scene_yaml": "name: x\ntank:\n  length: 2.0\n",
+             "wall_time_s": 12.3, "steps": 456}
+    text = provenance_comment(attrs)
+    first, *scene = text.splitlines()
+    assert first == ("# provenance: sphtank 0.1.0, commit 0123456789 (dirty), scene feedc0ffee123456, "
+                     "numpy 2.4, numba 0.68, 2 threads, 12 s wall, 456 steps, CPU Xeon")
+    assert scene == ["# scene: name: x", "# scene: tank:", "# scene:   length: 2.0"]

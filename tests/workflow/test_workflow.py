@@ -117,6 +117,31 @@ def test_smoke_profile_writes_every_table_and_figure_with_finite_numbers(smoke_t
     assert "reproduced" in (out / "conclusions.md").read_text()
 
 
+def test_every_result_says_how_it_was_made(smoke_tree):
+    """Provenance (issue "Robust"): the run's versions, commit, scene hash and YAML, threads,
+    wall time, steps and CPU reach the analysis, the study dataset and every table."""
+    import xarray as xr
+
+    from sphtank.output import RUN_PROVENANCE
+
+    out = smoke_tree / "results" / "smoke"
+    run = xr.open_dataset(out / "cases" / "fixed_box" / "run.nc", engine="netcdf4")
+    assert set(RUN_PROVENANCE) <= set(run.attrs)
+    for table in ("fixed_box_pressure", "case2_rmse"):
+        text = (out / "tables" / f"{table}.csv").read_text()
+        assert "# provenance: sphtank" in text and "threads" in text and "# scene: name:" in text, table
+    case = next((out / "cases").glob("study_*"))
+    ana = xr.open_dataset(case / "analysis.nc", engine="netcdf4")
+    assert set(RUN_PROVENANCE) <= set(ana.attrs)
+    study = xr.open_dataset(out / "studies" / "density.nc", engine="netcdf4")
+    assert {"numba_version", "numpy_version", "cpu"} <= set(study.attrs)
+    hashes = study.run_scene_hash.values.ravel()
+    assert all(len(str(h)) == 16 for h in hashes) and np.all(study.run_steps.values > 0)
+    assert all(str(y).startswith("name: study_") for y in study.run_scene_yaml.values.ravel())
+    text = (out / "tables" / "table_density_study.csv").read_text()
+    assert text.count("# run study_") == study.sizes["density"] and "numba" in text
+
+
 def test_forcing_one_figure_reruns_only_that_figure(smoke_tree):
     jobs = planned_jobs("--config", "profile=smoke", "-f", "results/smoke/figures/fig12_length_reflection_transmission.png",
                         cwd=smoke_tree)

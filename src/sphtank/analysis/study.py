@@ -165,7 +165,12 @@ def analyse_case(run, scene, wave_height=None, window=None):
 
 def _case_attrs(run, scene, H):
     """The attributes of a case's analysis: the run's provenance and the case's wave."""
-    out = {k: run.attrs[k] for k in ("case", "git_commit", "git_dirty", "sphtank_version", "dx_m") if k in run.attrs}
+    from ..output import git_commit, run_provenance
+
+    out = {k: run.attrs[k] for k in ("case", "dx_m") if k in run.attrs}
+    out.update(run_provenance(run.attrs))
+    commit, dirty = git_commit()
+    out["analysis_git_commit"] = commit + (" (dirty)" if dirty else "")
     out.update(wave_height_m=float(H), wave_period_s=float(scene.wavemaker.wave_period),
                depth_m=float(scene.water.depth),
                structure="floating" if scene.bodies[0].motion == "free" else "fixed")
@@ -262,6 +267,12 @@ def collect_study(study, members, dims=None, profile="?"):
             float(kt), attrs={"units": "1", "long_name": "linear-theory K_T (Mei & Black, fixed box)"})
         for k, v in _case_series(run, time).items():
             ds[k] = v
+        # each case's provenance (issue "Robust"): its scene, how long and on what it ran
+        for k, unit in (("scene_hash", None), ("scene_yaml", None), ("git_commit", None),
+                        ("wall_time_s", "s"), ("steps", "1"), ("numba_threads", "1")):
+            value = run.attrs.get(k, "" if unit is None else np.nan)
+            ds[f"run_{k}"] = xr.DataArray(str(value) if unit is None else float(value),
+                                          attrs={} if unit is None else {"units": unit})
         ds.attrs = {}
         ds = ds.expand_dims({d: [coords[d]] for d in dims})
         for k in extra:
@@ -286,6 +297,8 @@ def collect_study(study, members, dims=None, profile="?"):
                  "git_dirty": int(max(int(m[2].attrs.get("git_dirty", 0)) for m in members)),
                  "sphtank_version": str(members[0][2].attrs.get("sphtank_version", "?")),
                  "cases": " ".join(str(m[1].attrs.get("case", "?")) for m in members)}
+    for k in ("numpy_version", "numba_version", "cpu"):
+        out.attrs[k] = " ".join(sorted({str(m[2].attrs.get(k, "?")) for m in members}))
     periods = {float(m[1].attrs["wave_period_s"]) for m in members}
     if len(periods) == 1:
         out.attrs["wave_period_s"] = periods.pop()

@@ -4,7 +4,7 @@ numbers came from."""
 from __future__ import annotations
 
 from ..analysis.case2 import NO_REFERENCE, rmse_table
-from ..output import write_text
+from ..output import provenance_comment, write_text
 from .style import source_line
 
 
@@ -15,7 +15,8 @@ def write(run, scene, reference, window, csv_path, md_path):
     w = table.attrs["window"]
     src = source_line(run, f"window {w[0]:g}-{w[1]:g} s; H = {table.attrs['wave_height_m']:g} m, "
                       f"T = {table.attrs['period_s']:g} s; {table.attrs['reference']}")
-    csv = f"# {src}\n" + table.to_csv(index=False, float_format="%.4g", na_rep="NaN") + "\n" + \
+    csv = f"# {src}\n" + provenance_comment(run.attrs) + \
+        table.to_csv(index=False, float_format="%.4g", na_rep="NaN") + "\n" + \
         sph.to_csv(index=False, float_format="%.5g", na_rep="NaN")
     write_text(csv, csv_path)
     if reference is None:
@@ -35,6 +36,8 @@ def write(run, scene, reference, window, csv_path, md_path):
           "height_1_over_H = 2 amplitude_1 / H, and for the lines the pretension, the mean less "
           "the pretension and the fraction of samples with a slack line.\n\n"
           + sph.to_markdown(index=False, floatfmt=".4g") + "\n")
+    md += ("\n<details><summary>Provenance</summary>\n\n```\n"
+           + provenance_comment(run.attrs, prefix="") + "```\n\n</details>\n")
     write_text(md, md_path)
     return table, sph
 

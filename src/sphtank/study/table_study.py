@@ -178,10 +178,39 @@ def _beside(paper, ours, quantities, key="d1_cm"):
     return merged.sort_values(key, ignore_index=True), cols
 
 
-def _write(df, src, title, text, csv_path, md_path, floatfmt=".4g"):
-    csv = f"# {src}\n" + df.to_csv(index=False, float_format="%.5g", na_rep="NaN")
+def study_provenance(ds) -> list[str]:
+    """How the study's numbers were made: the versions and CPU, then per case its scene
+    hash, commit, wall time, steps and threads (the full scene YAML of each case is the
+    study dataset's run_scene_yaml)."""
+    a = ds.attrs
+    lines = [f"provenance: sphtank {a.get('sphtank_version', '?')}, numpy {a.get('numpy_version', '?')}, "
+             f"numba {a.get('numba_version', '?')}, CPU {a.get('cpu', '?')}; scene YAML per case in "
+             f"studies/{a.get('study', '?')}.nc (run_scene_yaml)"]
+    if "run_scene_hash" not in ds:
+        return lines
+    flat = ds[["case", "run_scene_hash", "run_git_commit", "run_wall_time_s", "run_steps",
+               "run_numba_threads"]].to_dataframe().reset_index()
+    seen = set()
+    for r in flat.itertuples():
+        case = _text(r.case)
+        if not case or case == "nan" or case in seen:
+            continue
+        seen.add(case)
+        lines.append(f"run {case}: scene {_text(r.run_scene_hash)}, commit {_text(r.run_git_commit)[:10]}, "
+                     f"{float(r.run_wall_time_s):.0f} s wall, {float(r.run_steps):.0f} steps, "
+                     f"{float(r.run_numba_threads):.0f} threads")
+    return lines
+
+
+def _write(df, src, title, text, csv_path, md_path, floatfmt=".4g", ds=None):
+    prov = study_provenance(ds) if ds is not None else []
+    csv = f"# {src}\n" + "".join(f"# {line}\n" for line in prov) + \
+        df.to_csv(index=False, float_format="%.5g", na_rep="NaN")
     write_text(csv, csv_path)
     md = f"# {title}\n\n_{src}_\n\n{text}\n\n" + df.to_markdown(index=False, floatfmt=floatfmt) + "\n"
+    if prov:
+        md += "\n<details><summary>Provenance</summary>\n\n" + "".join(f"- {line}\n" for line in prov) + \
+            "\n</details>\n"
     write_text(md, md_path)
     return df
 
@@ -194,7 +223,7 @@ _OURS = ("sph_ values are ours (results/<profile>/studies/{study}.nc), diff_ = o
 def _write_floating(frame, immersion, title, text, csv_path, md_path):
     """A table of the floating rows of the immersion study, written with its provenance."""
     src = study_source_line(_floating(immersion), "structure floating")
-    return _write(frame(immersion), src, title, text, csv_path, md_path)
+    return _write(frame(immersion), src, title, text, csv_path, md_path, ds=_floating(immersion))
 
 
 # --- Table 4 -----------------------------------------------------------------------------
@@ -274,7 +303,7 @@ def table6(immersion, csv_path, md_path):
             "incident height. " + _mismatch_text(paper_floating_mismatch())
             + " " + _spacing_text(immersion))
     return _write(df, src, "Table 6: fixed against floating body, wave heights against immersion d1",
-                  text, csv_path, md_path)
+                  text, csv_path, md_path, ds=immersion)
 
 
 # --- relative length and density studies --------------------------------------------------
@@ -326,7 +355,8 @@ def table_length(length, csv_path, md_path):
             "Hr_2p the two-point one, Ht1, Ht2 the transmitted harmonics at W3, Ct1 = Ht1 / 8 cm, "
             "reflection_coefficient = Hr/Hi, E_ the energy fluxes normalised by the incident flux. "
             + _spacing_text(length))
-    return _write(df, src, "Relative-length study: wave heights against lf/L", text, csv_path, md_path)
+    return _write(df, src, "Relative-length study: wave heights against lf/L", text, csv_path, md_path,
+                  ds=length)
 
 
 def density_frame(density):
@@ -370,7 +400,7 @@ def table_density(density, csv_path, md_path):
             "and second heave troughs, m); tension_max: peak line tension per metre width (N/m). "
             "The text of Fig. 14 names 700 kg/m3 twice; the three densities are 400, 550, 700 (Table 3).")
     return _write(df, src, "Density study: waves, motions and line tensions against body density",
-                  text, csv_path, md_path)
+                  text, csv_path, md_path, ds=density)
 
 
 # --- the conclusions' checks --------------------------------------------------------------
@@ -608,6 +638,7 @@ def conclusions(immersion, length, density, md_path):
 
 __all__ = ["Check", "REPRODUCED", "NOT_REPRODUCED", "UNDECIDED", "read_table3", "read_table4",
            "read_table5", "read_table6", "table6_long", "paper_floating_mismatch", "study_source_line",
+           "study_provenance",
            "spacing_warnings", "table4", "table5", "table6", "table_length", "table_density",
            "conclusions", "floating_immersion_check", "fixed_immersion_check", "relative_length_check",
            "density_check", "paper_checks"]

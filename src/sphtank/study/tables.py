@@ -4,7 +4,7 @@ from __future__ import annotations
 import pandas as pd
 
 from ..analysis.fixed_box import clip_window, compare
-from ..output import write_text
+from ..output import provenance_comment, write_text
 from .style import source_line
 
 
@@ -25,7 +25,8 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path):
     src = source_line(run, f"steady window {window[0]:g}-{window[1]:g} s; incident H "
                       f"{100 * waves['incident_height_m']:.2f} cm; theory for the represented box "
                       f"{waves['represented_width_m']:.3f} m wide, draft {waves['represented_draft_m']:.3f} m")
-    csv = f"# {src}\n" + table.to_csv(index=False, float_format="%.4g") + "\n" + \
+    csv = f"# {src}\n" + provenance_comment(run.attrs) + \
+        table.to_csv(index=False, float_format="%.4g") + "\n" + \
         waves_rows.to_csv(index=False, float_format="%.4g")
     write_text(csv, csv_path)
     md = (f"# Validation case 1: fixed box, dynamic pressure against Mei & Black\n\n_{src}_\n\n"
@@ -37,6 +38,8 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path):
           "'at the seaward face' row fits that decay to the three gauges together with the incident "
           "and reflected waves (analysis.reflection.decaying_separation) and refers K_R to the face.\n\n"
           + table.round(3).to_markdown(index=False) + "\n\n" + waves_rows.round(3).to_markdown(index=False) + "\n")
+    md += ("\n<details><summary>Provenance</summary>\n\n```\n"
+           + provenance_comment(run.attrs, prefix="") + "```\n\n</details>\n")
     write_text(md, md_path)
     return table, waves
 
