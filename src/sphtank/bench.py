@@ -1,8 +1,9 @@
 """Engine benchmark (`sphtank bench`): speed of the time loop, never a test.
 
 Configurations (issue "Engine"): the still-water tank of validation case 2 (7 m x
-0.6 m at dx = 0.01 m, about 42k fluid particles) on 1 and 2 threads, and the dam
-break at dx = 0.01 with h = 1.5 dx and h = 1.3 dx.  For each: particles, steps, dt,
+0.6 m at dx = 0.01 m, about 42k fluid particles) on 1 and 2 threads, the dam break at
+dx = 0.01 with h = 1.5 dx and h = 1.3 dx, and validation case 2 itself (peng2013: paddle,
+damping zone, moored body) on 2 threads.  For each: particles, steps, dt,
 wall time, particle-steps/s, directed neighbour pairs/s (full step and the rate
 evaluation alone), compile time (apart) and the projected wall time of 20 s.
 """
@@ -82,6 +83,9 @@ def engine_benchmark(steps=200, quick=False):
     threads = min(2, numba.config.NUMBA_NUM_THREADS)
     for hd in (1.5, 1.3):
         rows.append(measure(_scene("dam_break", dx, h_over_dx=hd), steps, threads))
+    # validation case 2 as the study runs it: piston with absorption, damping zone, a moored
+    # free body (issue "Fast and accurate": 20 s of it at dx = 0.01 under 10 minutes)
+    rows.append(measure(_scene("peng2013", dx), steps, threads))
     for r in rows:
         print(f"{r['case']:12s} dx={r['dx_m']} h/dx={r['h_over_dx']} threads={r['threads']}: "
               f"{r['particles']} particles, {r['ms_per_step']:.2f} ms/step, "
