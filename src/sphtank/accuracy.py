@@ -10,9 +10,10 @@ Metrics, each on a scene built from config/cases:
   paddle (T = 1.0 s, H = 0.046 m, Biesel's stroke, no calibration); the error is the larger
   of |H/H_target - 1| at the two gauges (first harmonic over the steady periods); the
   phase error is the measured phase lag between them minus linear theory's k 2 L, rad.
-- ``fixed_box``: validation case 1 (fixed_box.yaml, 14 s); the error is the mean over the
-  nine probes of |first-harmonic amplitude / Mei & Black - 1|, the theory taken at the
-  measured incident amplitude (sphtank.analysis.fixed_box.compare).
+- ``fixed_box``: validation case 1 (fixed_box.yaml, 14 s, window 8-14 s); the error is the
+  mean over probes P2-P8 (below the still water level; P1 and P9 dry in troughs) of
+  |first-harmonic amplitude / Mei & Black - 1|, the theory taken at the measured incident
+  amplitude (sphtank.analysis.fixed_box.compare).
 - ``heave_decay``: a free box (0.40 m x 0.15 m, density 700) released 25 mm above its
   draft; the error is |T_heave / T_linear - 1| with T_heave between the first two heave
   troughs and T_linear from theory/radiation.py for the outline the particles represent.
@@ -44,6 +45,9 @@ VARIATIONS = (("integrator", "symplectic"), ("integrator", "predictor_corrector"
 RHO0, G, DEPTH = 1000.0, 9.81, 0.6
 WAVE_T, WAVE_H = 1.0, 0.046
 PADDLE_X = 0.2
+# case 1's probes below the still water level (P1 and P9 sit at it, dry in troughs and are
+# not comparable with linear theory)
+FIXED_BOX_PROBES = ("P2", "P3", "P4", "P5", "P6", "P7", "P8")
 
 
 def choice_tag(choice: dict) -> str:
@@ -153,10 +157,12 @@ def _fixed_box_error(run_ds, scene):
     from .analysis.fixed_box import compare
 
     table, waves = compare(run_ds, scene, (8.0, 14.0))
-    ratios = table["ratio"].to_numpy()
+    below = table[table.probe.isin(FIXED_BOX_PROBES)]
+    ratios = below["ratio"].to_numpy()
     return float(np.mean(np.abs(ratios - 1.0))), {
         "probe_ratio_min": float(ratios.min()), "probe_ratio_max": float(ratios.max()),
-        "phase_error_rad": float(np.max(np.abs(table["phase_error_rad"]))),
+        "phase_error_rad": float(np.max(np.abs(below["phase_error_rad"]))),
+        "probe_ratios": {str(r.probe): float(r.ratio) for r in table.itertuples()},
         "K_R": waves["K_R_sph_two_point"], "K_T": waves["K_T_sph"]}
 
 
@@ -276,7 +282,7 @@ def report(rows, csv_path, orders_path, md_path, fig_path, source):
     lines = [f"# Run time against error", "", f"Source: {source}", "",
              "Error per metric (sphtank.accuracy): hydrostatic = max |p/p_hyd - 1| at 0.1 and 0.3 m; "
              "waves = max |H/H_target - 1| at 2 L and 4 L; fixed_box = mean |probe amplitude / "
-             "Mei & Black - 1|; heave_decay = |T/T_linear - 1|.", ""]
+             "Mei & Black - 1| over P2-P8; heave_decay = |T/T_linear - 1|.", ""]
     metrics = [m for m in METRICS if m in set(df.metric)]
     fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics), 4.0), squeeze=False)
     colours = {dx: c for dx, c in zip(sorted(set(df.dx_m), reverse=True), plt.cm.viridis(np.linspace(0.0, 0.85, 8)))}
