@@ -284,9 +284,14 @@ def report(rows, csv_path, orders_path, md_path, fig_path, source):
              "waves = max |H/H_target - 1| at 2 L and 4 L; fixed_box = mean |probe amplitude / "
              "Mei & Black - 1| over P2-P8; heave_decay = |T/T_linear - 1|.", ""]
     metrics = [m for m in METRICS if m in set(df.metric)]
-    fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics), 4.0), squeeze=False)
-    colours = {dx: c for dx, c in zip(sorted(set(df.dx_m), reverse=True), plt.cm.viridis(np.linspace(0.0, 0.85, 8)))}
-    for ax, metric in zip(axes[0], metrics):
+    ncol = min(2, len(metrics))
+    nrow = (len(metrics) + ncol - 1) // ncol
+    fig, axes = plt.subplots(nrow, ncol, figsize=(5.2 * ncol, 3.9 * nrow + 0.9), squeeze=False)
+    palette = ("tab:orange", "tab:green", "tab:blue", "tab:purple", "tab:red", "tab:brown")
+    colours = {dx: c for dx, c in zip(sorted(set(df.dx_m), reverse=True), palette)}
+    for ax in axes.ravel()[len(metrics):]:
+        ax.axis("off")
+    for ax, metric in zip(axes.ravel(), metrics):
         sub = df[df.metric == metric].reset_index(drop=True)
         front = pareto_front(sub.wall_s, sub.error)
         for _, r in sub.iterrows():
@@ -300,7 +305,9 @@ def report(rows, csv_path, orders_path, md_path, fig_path, source):
         ax.set_yscale("log")
         ax.set_xlabel("wall time of the run, s (2 threads)")
         ax.set_ylabel("error")
-        ax.set_title(metric)
+        ax.set_title({"hydrostatic": "hydrostatic pressure (still water)",
+                      "waves": "wave height at 2 L and 4 L", "fixed_box": "case 1 probes P2-P8",
+                      "heave_decay": "heave decay period"}[metric], fontsize=10)
         ax.grid(True, which="both", lw=0.3)
         lines += [f"## {metric}", "", "| run | dx m | wall s | error | on the front |", "|---|---|---|---|---|"]
         for i, r in sub.sort_values(["dx_m", "wall_s"], ascending=[False, True]).iterrows():
@@ -313,7 +320,7 @@ def report(rows, csv_path, orders_path, md_path, fig_path, source):
     handles.append(plt.Line2D([], [], ls="", marker="o", mfc="none", mec="crimson", ms=10, label="Pareto front"))
     fig.legend(handles=handles, loc="upper center", ncol=min(len(handles), 6), fontsize=7, frameon=False)
     footer(fig, source)
-    fig.tight_layout(rect=(0, 0.04, 1, 0.86))
+    fig.tight_layout(rect=(0, 0.03, 1, 1.0 - 0.75 / fig.get_figheight()))
     save_png(fig, fig_path)
     plt.close(fig)
     if len(orders):
