@@ -85,7 +85,8 @@ def test_heave_decay_period_is_linear_theorys(tmp_path):
     x0, x1, _, _ = represented_bounds(scene, 0)
     theory = radiation.heave_natural_period(DEPTH, x1 - x0, scene.bodies[0].mass / (RHO0 * (x1 - x0)),
                                             scene.bodies[0].mass)
-    # measured at dx = 0.02: 1.00 s against 0.997 s
+    # measured at dx = 0.02: 0.938 s against 0.997 s (-6 %; -5.9 % at dx = 0.01, -0.7 % with
+    # c0 = 20 sqrt(g d): the water's artificial compressibility, results/quick/benchmark)
     assert abs(period / theory - 1.0) < 0.10
 
 

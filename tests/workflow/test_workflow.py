@@ -162,6 +162,16 @@ def test_a_damping_zone_edit_reruns_the_cases_it_touches_and_nothing_else(smoke_
     assert not any(o.endswith(("fixed_box_pressure.csv", "case2_rmse.csv")) for _, o in jobs)
 
 
+def test_benchmark_target_plans_every_accuracy_run_and_the_stress_table():
+    jobs = planned_jobs("benchmark", "--config", "profile=quick", "--forceall")
+    runs = [out for rule, out in jobs if rule == "benchmark_run"]
+    from sphtank import accuracy
+
+    spec = CONFIG["benchmark"]["quick"]
+    assert len(runs) == len(accuracy.plan(spec["dx"], spec["vary_at"], spec["short_dx"]))
+    assert {rule for rule, _ in jobs} >= {"benchmark_run", "benchmark_accuracy", "benchmark_stress"}
+
+
 def test_slurm_profile_dry_runs_the_paper_profile():
     jobs = planned_jobs("--workflow-profile", "workflow/profiles/slurm", "--config", "profile=paper",
                         "--forceall")
