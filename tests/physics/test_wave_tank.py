@@ -127,3 +127,23 @@ def test_active_absorption_halves_the_waves_left_in_a_closed_tank(tmp_path):
         late = run.elevation.sel(gauge="mid").where(run.time >= 9.0, drop=True)
         rms[mode] = float(np.sqrt((late**2).mean()))
     assert rms["absorbing"] < 0.6 * rms["fixed"]
+
+
+def test_calibrated_empty_tank_meets_height_reflection_and_level(tmp_path):
+    """The empty tank of case 2 (d = 0.6 m, dx = 0.02, T = 1.0 s, H = 0.046 m), calibrated
+    from Biesel's stroke over 20 s: H at x = 2.95 m within 3 % of the target, the damping
+    zone's reflection coefficient below 0.10 (Goda & Suzuki on the calibration's gauge
+    pair a quarter wavelength apart), and the mean water level within 2 mm of the still
+    level over the last four periods of the 20 s.  (The quick profile's calibration of the
+    same wave, results/quick/calibration/case2.json, converged in two runs: Biesel's
+    stroke gives 0.86 H at 2.95 m, the wave's decay; K_R 0.02.)  About 2 minutes."""
+    from conftest import CASES
+    from sphtank.calibration import calibrate
+
+    scene = config.load(CASES / "wave_tank.yaml", {"run": {"duration": 20.0}, "output": {"every": 0.02}})
+    result = calibrate(scene, 2.95, tolerance=0.02, max_runs=4, out_dir=tmp_path)
+    assert result["converged"] and abs(result["height_achieved_m"] / H - 1.0) < 0.03
+    assert result["reflection_coefficient"] < 0.10
+    run = xr.open_dataset(tmp_path / f"run{len(result['runs']) - 1}.nc", engine="netcdf4")
+    late = run.elevation.where(run.time >= 16.0, drop=True)
+    assert float(np.abs(late.mean(dim="time")).max()) < 0.002
