@@ -169,16 +169,11 @@ def _fixed_box_error(run_ds, scene):
 def _heave_error(run_ds, scene):
     from .scene import represented_bounds
 
-    t = run_ds.time.values
-    h = run_ds.heave.isel(body=0).values
-    troughs = [i for i in range(1, len(h) - 1) if h[i] < h[i - 1] and h[i] <= h[i + 1] and t[i] > 0.2]
-    if len(troughs) < 2:
+    from .analysis.harmonics import trough_period
+
+    period = trough_period(run_ds.time.values, run_ds.heave.isel(body=0).values, t_min=0.2)
+    if not math.isfinite(period):
         return math.nan, {"heave_period_s": math.nan}
-    times = []
-    for i in troughs[:2]:
-        a, b, c = h[i - 1], h[i], h[i + 1]
-        times.append(t[i] + 0.5 * (t[1] - t[0]) * (a - c) / (a - 2 * b + c))
-    period = times[1] - times[0]
     x0, x1, _, _ = represented_bounds(scene, 0)
     mass = scene.bodies[0].mass
     theory = radiation.heave_natural_period(DEPTH, x1 - x0, mass / (RHO0 * (x1 - x0)), mass)

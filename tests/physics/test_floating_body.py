@@ -73,15 +73,10 @@ def test_heave_decay_period_is_linear_theorys(tmp_path):
     box = {"name": "box", "center": [3.0, 0.60], "width": 0.40, "height": 0.15, "motion": "free",
            "density": 700.0}
     scene, run = _run(tmp_path, 6.0, 2.2, [box], every=0.01)
-    t = run.time.values
-    h = run.heave.isel(body=0).values
+    from sphtank.analysis.harmonics import trough_period
+
     # the first two troughs, refined by a parabola through each minimum's neighbours
-    troughs = [i for i in range(1, len(h) - 1) if h[i] < h[i - 1] and h[i] <= h[i + 1] and t[i] > 0.2]
-    times = []
-    for i in troughs[:2]:
-        a, b, c = h[i - 1], h[i], h[i + 1]
-        times.append(t[i] + 0.5 * (t[1] - t[0]) * (a - c) / (a - 2 * b + c))
-    period = times[1] - times[0]
+    period = trough_period(run.time.values, run.heave.isel(body=0).values, t_min=0.2)
     x0, x1, _, _ = represented_bounds(scene, 0)
     theory = radiation.heave_natural_period(DEPTH, x1 - x0, scene.bodies[0].mass / (RHO0 * (x1 - x0)),
                                             scene.bodies[0].mass)

@@ -244,3 +244,13 @@ def test_decaying_separation_with_no_decay_is_mansard_funke():
     sep = decaying_separation(TIME, etas, xs, T, D, x_ref=2.2, window=(5.0, 15.0))
     assert sep.decay < 1e-6
     assert sep.reflection_coefficient == pytest.approx(A_R / A_I, abs=1e-6)
+
+
+def test_trough_period_of_a_damped_cosine_is_its_period():
+    from sphtank.analysis.harmonics import trough_period
+
+    t = np.arange(0.0, 3.0, 0.01)
+    y = np.exp(-0.3 * t) * np.cos(2 * np.pi * t / 0.937)
+    # damping moves each trough by atan(zeta)-order amounts equally: the spacing stays T
+    assert trough_period(t, y, t_min=0.2) == pytest.approx(0.937, abs=2e-3)
+    assert np.isnan(trough_period(t[:50], y[:50]))

@@ -165,3 +165,19 @@ def harmonic(t, eta, period, window=None, n_harmonics=2):
         n_samples=int(ts.size),
         n_dropped=n_dropped,
     )
+
+
+def trough_period(t, y, t_min=0.0):
+    """The time between the first two troughs of a decaying oscillation y(t) after t_min
+    (s), each trough refined by a parabola through the minimum sample and its neighbours
+    (uniform sampling).  NaN when fewer than two troughs are found."""
+    t = np.asarray(t, dtype=float)
+    y = np.asarray(y, dtype=float)
+    troughs = [i for i in range(1, len(y) - 1) if y[i] < y[i - 1] and y[i] <= y[i + 1] and t[i] > t_min]
+    if len(troughs) < 2:
+        return float("nan")
+    times = []
+    for i in troughs[:2]:
+        a, b, c = y[i - 1], y[i], y[i + 1]
+        times.append(t[i] + 0.5 * (t[1] - t[0]) * (a - c) / (a - 2 * b + c))
+    return times[1] - times[0]
