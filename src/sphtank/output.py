@@ -89,6 +89,14 @@ def provenance_comment(attrs, yaml=True, prefix="# ") -> str:
     return line
 
 
+def provenance_details(lines, code=False) -> str:
+    """A collapsed Markdown block holding provenance lines (the end of a Markdown table):
+    a list, or with code=True a code block (keeps a scene YAML's indentation)."""
+    body = ("```\n" + "".join(f"{line}\n" for line in lines) + "```\n") if code else \
+        "".join(f"- {line}\n" for line in lines)
+    return "\n<details><summary>Provenance</summary>\n\n" + body + "\n</details>\n"
+
+
 def write_netcdf(ds, path: str | Path, encoding: dict | None = None) -> Path:
     """Write a dataset to a temporary name beside ``path`` and rename it when complete,
     so that an interrupted write never leaves a file that looks finished."""

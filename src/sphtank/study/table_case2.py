@@ -4,7 +4,7 @@ numbers came from."""
 from __future__ import annotations
 
 from ..analysis.case2 import NO_REFERENCE, rmse_table
-from ..output import provenance_comment, write_text
+from ..output import provenance_comment, provenance_details, write_text
 from .style import source_line
 
 
@@ -36,8 +36,7 @@ def write(run, scene, reference, window, csv_path, md_path):
           "height_1_over_H = 2 amplitude_1 / H, and for the lines the pretension, the mean less "
           "the pretension and the fraction of samples with a slack line.\n\n"
           + sph.to_markdown(index=False, floatfmt=".4g") + "\n")
-    md += ("\n<details><summary>Provenance</summary>\n\n```\n"
-           + provenance_comment(run.attrs, prefix="") + "```\n\n</details>\n")
+    md += provenance_details(provenance_comment(run.attrs, prefix="").splitlines(), code=True)
     write_text(md, md_path)
     return table, sph
 

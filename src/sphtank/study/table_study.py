@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..output import git_commit, write_text
+from ..output import git_commit, provenance_details, write_text
 
 ROOT = Path(__file__).resolve().parents[3]
 PAPER_DIR = ROOT / "config" / "reference" / "paper"
@@ -209,8 +209,7 @@ def _write(df, src, title, text, csv_path, md_path, floatfmt=".4g", ds=None):
     write_text(csv, csv_path)
     md = f"# {title}\n\n_{src}_\n\n{text}\n\n" + df.to_markdown(index=False, floatfmt=floatfmt) + "\n"
     if prov:
-        md += "\n<details><summary>Provenance</summary>\n\n" + "".join(f"- {line}\n" for line in prov) + \
-            "\n</details>\n"
+        md += provenance_details(prov)
     write_text(md, md_path)
     return df
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 import pandas as pd
 
 from ..analysis.fixed_box import clip_window, compare
-from ..output import provenance_comment, write_text
+from ..output import provenance_comment, provenance_details, write_text
 from .style import source_line
 
 
@@ -38,8 +38,7 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path):
           "'at the seaward face' row fits that decay to the three gauges together with the incident "
           "and reflected waves (analysis.reflection.decaying_separation) and refers K_R to the face.\n\n"
           + table.round(3).to_markdown(index=False) + "\n\n" + waves_rows.round(3).to_markdown(index=False) + "\n")
-    md += ("\n<details><summary>Provenance</summary>\n\n```\n"
-           + provenance_comment(run.attrs, prefix="") + "```\n\n</details>\n")
+    md += provenance_details(provenance_comment(run.attrs, prefix="").splitlines(), code=True)
     write_text(md, md_path)
     return table, waves
 
