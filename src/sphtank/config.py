@@ -71,6 +71,8 @@ class Numerics:
     verlet_reset_every: int  # steps between Verlet's Euler resets
     xsph_epsilon: float  # XSPH factor, - (0 = off)
     density_diffusion: float  # delta-SPH coefficient, - (0 = off)
+    particle_mass: str  # hydrostatic (m = rho_initial dx^2) | reference (m = rho0 dx^2)
+    negative_pressure: str  # near_boundaries | all | keep: which fluid the momentum equation clips at p = 0
     boundary_correction: BoundaryCorrection
     cells_per_support: int  # neighbour cells per 2h
     density_bound: float  # guard on |rho/rho0 - 1|, -
@@ -501,6 +503,7 @@ def _check_moorings(doc: dict, derived: dict, problems: list) -> None:
     """Each line: a free body, a fairlead on it, an anchor in the tank; the pretensions of
     the auto lines balance each body's net buoyancy in still water (method.md Decisions)."""
     from . import mooring
+    from .kernels.eos import hydrostatic_density
 
     tank, dx, depth = doc["tank"], doc["numerics"]["dx"], doc["water"]["depth"]
     bodies = {b["name"]: b for b in derived["bodies"]}
@@ -544,9 +547,15 @@ def _check_moorings(doc: dict, derived: dict, problems: list) -> None:
         if not lines or not any(ml.get("pretension", "auto") == "auto" for ml in lines):
             continue
         b = bodies[name]
-        rho0, g = doc["fluid"]["reference_density"], doc["fluid"]["gravity"]
-        a_sub, (xb, _) = geometry.submerged(geometry.outline(b, dx, (doc["water"]["x_min"], 0.0)), depth)
-        buoyancy = rho0 * g * a_sub
+        rho0, g, gamma = doc["fluid"]["reference_density"], doc["fluid"]["gravity"], doc["fluid"]["gamma"]
+        a_sub, (xb, yb) = geometry.submerged(geometry.outline(b, dx, (doc["water"]["x_min"], 0.0)), depth)
+        # the model's water is compressible: its hydrostatic density (method.md 2.6) at the
+        # centroid of the submerged part, exact for a density linear in depth (0.3 % above
+        # rho0 at case 2's body, +0.9 % on its net buoyancy)
+        num = doc["numerics"]
+        c0 = num["sound_speed_coefficient"] * math.sqrt(g * num["sound_speed_depth"])
+        rho_b = float(hydrostatic_density(max(depth - yb, 0.0), rho0, c0 * c0 * rho0 / gamma, gamma, g))
+        buoyancy = rho_b * g * a_sub
         xg = b["center_of_gravity"][0]
         fixed = [None if ml.get("pretension", "auto") == "auto" else ml["pretension"] for ml in lines]
         try:

@@ -82,6 +82,11 @@ class Model:
             for kb, b in enumerate(scene.bodies):
                 if b.is_free:
                     self._uncorrected[BODY + kb] = 1
+        # fluid whose negative pressure the momentum equation clips (numerics.negative_pressure)
+        self.near_boundary = np.zeros(n, dtype=np.int8)  # refreshed at every sort
+        mode = num.negative_pressure
+        self.clip = (self.near_boundary if mode == "near_boundaries"
+                     else np.full(n, 1 if mode == "all" else 0, dtype=np.int8))
         self.scheme = integrator.make(num)
         wm = scene.wavemaker
         self.wavemaker = None if wm is None else wavemaker.make(wm, scene.water.depth, fl.gravity)
@@ -104,7 +109,7 @@ class Model:
 
     # ------------------------------------------------------------------ pieces
     def eos(self):
-        update_pressure(self.p.rho, self.k.rho0, self.k.b, self.k.gamma, self.k.c0,
+        update_pressure(self.p.rho, self.k.rho0, self.k.b, self.k.gamma, self.k.c0, self.clip,
                         self.pressure, self.pr, self.cs)
 
     def sort(self):
@@ -116,15 +121,16 @@ class Model:
         permute_rows(p.i, self._order, self._iscratch)
         if self.bodies is not None:
             self.bodies.refresh_index(p)
-        # per-particle derived arrays follow the particles
-        self.eos()
         while True:
             longest = build_neighbour_lists(p.x, p.y, p.kind, self.cell_of, self.cell_start, k,
-                                            self._reach2, self.nbr, self.nbr_count, self.nbr_moving)
+                                            self._reach2, self.nbr, self.nbr_count, self.nbr_moving,
+                                            self.near_boundary)
             if longest <= self.nbr.shape[1]:
                 break
             width = ((int(longest * 1.25) + LIST_PAD - 1) // LIST_PAD + 1) * LIST_PAD
             self.nbr = np.zeros((p.n, width), dtype=np.int32)
+        # per-particle derived arrays follow the particles (the clip flags just refreshed)
+        self.eos()
         self.sorts += 1
         self._moved = 0.0
 
@@ -148,7 +154,7 @@ class Model:
         p, k = self.p, self.k
         bc = self.scene.numerics.boundary_correction
         correct_boundary_density(p.rho, p.y, p.kind, self.bsum, self.form, bc.beta, k.rho0, k.c0,
-                                 k.b, k.gamma, -k.gy, self._uncorrected)
+                                 k.b, k.gamma, -k.gy, self._uncorrected, self.clip)
         self.eos()
 
     def accelerate_bodies(self):

@@ -21,20 +21,32 @@ def lattice(x_min, x_max, y_min, y_max, dx):
     return gx.ravel(), gy.ravel()
 
 
+def lattice_mass(scene: Scene, rho):
+    """Mass of fluid, wall and paddle particles of initial density rho, kg per m of width:
+    rho dx^2 (numerics.particle_mass = hydrostatic: each particle's volume m/rho is its
+    lattice cell, so the initial state is the compressed column at rest) or rho0 dx^2
+    (reference, SPHysics: volumes up to rho0 g d / c0^2 short of dx^2 at the bed, and the
+    column settles with pressures about 2 % above hydrostatic; README, engine notes)."""
+    dx2 = scene.numerics.dx**2
+    if scene.numerics.particle_mass == "hydrostatic":
+        return np.asarray(rho, dtype=float) * dx2
+    return np.full(np.shape(rho), scene.fluid.reference_density * dx2)
+
+
 def fluid_block(scene: Scene):
-    """Fluid particles of the filled region, hydrostatic density (method.md 2.6), m = rho0 dx^2."""
+    """Fluid particles of the filled region, hydrostatic density (method.md 2.6), m from
+    lattice_mass."""
     w, f, n = scene.water, scene.fluid, scene.numerics
     x, y = lattice(w.x_min, w.x_max, 0.0, w.depth, n.dx)
     rho = hydrostatic_density(w.depth - y, f.reference_density, scene.eos_b, f.gamma, f.gravity)
-    return dict(x=x, y=y, rho=rho, mass=np.full(x.size, f.reference_density * n.dx**2),
-                kind=np.full(x.size, FLUID))
+    return dict(x=x, y=y, rho=rho, mass=lattice_mass(scene, rho), kind=np.full(x.size, FLUID))
 
 
 def tank_walls(scene: Scene):
     """Two layers of fixed boundary particles on the bed and both side walls, on the
     fluid lattice continued outwards: the first layer dx/2 outside the wall line, the
     second dx further out, corners filled (as DualSPHysics lays them out).  Each has
-    m = rho0 dx^2 and a hydrostatic density where it touches the initial water.
+    a hydrostatic density where it touches the initial water, and m from lattice_mass.
 
     (A first layer staggered by dx/2 along the wall, so that the fluid rests in its
     hollows, was tried: the fluid then settles by 1-4 mm at the start and still water
@@ -51,21 +63,19 @@ def tank_walls(scene: Scene):
     wet = (y < w.depth) & (x > w.x_min - 2 * n.h) & (x < w.x_max + 2 * n.h)
     rho = np.where(wet, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
                                             scene.eos_b, f.gamma, f.gravity), f.reference_density)
-    return dict(x=x, y=y, rho=rho, mass=np.full(x.size, f.reference_density * dx**2),
-                kind=np.full(x.size, WALL))
+    return dict(x=x, y=y, rho=rho, mass=lattice_mass(scene, rho), kind=np.full(x.size, WALL))
 
 
 def paddle(scene: Scene):
     """Two layers of moving boundary particles behind the paddle face x_p, from the bed up
-    to the wall height: x = x_p - dx/2 and x_p - 3 dx/2 (method.md 4, 8)."""
+    to the wall height: x = x_p - dx/2 and x_p - 3 dx/2 (method.md 4, 8); m from lattice_mass."""
     t, n, w, f = scene.tank, scene.numerics, scene.water, scene.fluid
     dx = n.dx
     xp = scene.wavemaker.x
     x, y = lattice(xp - WALL_LAYERS * dx, xp, 0.0, t.height, dx)
     rho = np.where(y < w.depth, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
                                                     scene.eos_b, f.gamma, f.gravity), f.reference_density)
-    return dict(x=x, y=y, rho=rho, mass=np.full(x.size, f.reference_density * dx**2),
-                kind=np.full(x.size, PADDLE))
+    return dict(x=x, y=y, rho=rho, mass=lattice_mass(scene, rho), kind=np.full(x.size, PADDLE))
 
 
 def represented_outline(scene: Scene, index: int):

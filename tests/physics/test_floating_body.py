@@ -7,6 +7,7 @@ import pytest
 import xarray as xr
 
 from sphtank import config, simulation
+from sphtank.kernels.eos import hydrostatic_density
 from sphtank.scene import represented_bounds
 from sphtank.theory import radiation
 
@@ -55,13 +56,15 @@ def test_moored_submerged_box_holds_still(tmp_path):
     scene, run = _run(tmp_path, 6.0, 5.0, doc["bodies"], doc["moorings"], {"density_diffusion": 0.1})
     moved = np.hypot(run.sway.isel(body=0), run.heave.isel(body=0))
     assert float(moved.max()) < 1e-3  # m; measured 0.2 mm
-    # the pretensions balance the net buoyancy of the outline the particles represent
+    # the pretensions balance the net buoyancy of the outline the particles represent, in
+    # the model's compressible water: its hydrostatic density (2.6) at the body's centroid
     x0, x1, y0, y1 = represented_bounds(scene, 0)
-    net = RHO0 * G * (x1 - x0) * (y1 - y0) - scene.bodies[0].mass * G
+    rho_c = float(hydrostatic_density(DEPTH - 0.5 * (y0 + y1), RHO0, scene.eos_b, 7.0, G))
+    net = rho_c * G * (x1 - x0) * (y1 - y0) - scene.bodies[0].mass * G
     t0 = run.line_pretension.values
     assert t0 == pytest.approx([net / (2 * math.sin(math.radians(60)))] * 2, rel=1e-9)
     # tensions, averaged over 0.5 s (five periods 4 d / c0 of the acoustic ringing, which
-    # swings them by +-27 % at dx = 0.02), stay within 2 % of the pretensions (measured 1.5 %)
+    # swings them by +-27 % at dx = 0.02), stay within 2 % of the pretensions (measured 1.2 %)
     tension = run.line_tension.values[1:]
     n = int(round(0.5 / 0.02))
     means = np.array([tension[i:i + n].mean(axis=0) for i in range(0, len(tension) - n + 1, n)])

@@ -33,16 +33,9 @@ def test_pressure_at_0_3m_is_hydrostatic_within_2pct(still_water):
     assert abs(_mean_last_second(run, "p_0.3") / (RHO0 * G * (DEPTH - 0.3)) - 1.0) < 0.02
 
 
-def test_pressure_at_0_1m_is_hydrostatic_within_3pct(still_water):
-    # Measured: +2.6 % at 5 s (+1.5 % at 2-3 s): the bottom rows rearrange (README, engine
-    # notes) and the disordered particles' pressure gradient comes out steeper.  This
-    # bound guards the present state; the issue's 2 % is the xfail below.
-    _, run, _ = still_water
-    assert abs(_mean_last_second(run, "p_0.1") / (RHO0 * G * (DEPTH - 0.1)) - 1.0) < 0.03
-
-
-@pytest.mark.xfail(strict=True, reason="measured +2.6 % at y = 0.1 m (issue Engine: 2 % not yet met)")
 def test_pressure_at_0_1m_is_hydrostatic_within_2pct(still_water):
+    # Measured +0.7 % (particle_mass = hydrostatic; with rho0 dx^2 masses it was +2.6 %,
+    # the volumes m/rho short of the lattice cells by up to 1 % at the bed)
     _, run, _ = still_water
     assert abs(_mean_last_second(run, "p_0.1") / (RHO0 * G * (DEPTH - 0.1)) - 1.0) < 0.02
 
@@ -63,10 +56,12 @@ def test_mean_free_surface_within_half_dx_of_start(still_water):
     assert abs(float(mean_level)) < 0.5 * scene.numerics.dx
 
 
-def test_fluid_mass_is_conserved_exactly(still_water):
+def test_fluid_mass_is_conserved_to_round_off(still_water):
     _, run, _ = still_water
+    # masses differ by depth (particle_mass = hydrostatic), so the sum after each re-sort
+    # differs from the first in the last digits only
     m = run.fluid_mass.values
-    assert np.all(m == m[0]) and np.all(run.fluid_particles.values == run.fluid_particles.values[0])
+    assert np.allclose(m, m[0], rtol=1e-13, atol=0.0) and np.all(run.fluid_particles.values == run.fluid_particles.values[0])
 
 
 def _peak_speed_after_1s(run):
@@ -74,13 +69,15 @@ def _peak_speed_after_1s(run):
 
 
 def test_peak_speed_below_2_5pct_of_shallow_water_speed_after_1s(still_water):
-    # Measured 0.054 m/s = 2.2 % of sqrt(g d) at t = 1.2-1.6 s, the rearrangement of the
-    # bottom rows; below 2 % after 2 s.  The issue's 2 % is the xfail below.
+    # Measured 0.054 m/s = 2.2 % of sqrt(g d) at t = 1.0-1.8 s: a slip of the bottom fluid
+    # row over the bed's square lattice starts at both corners and runs to the centre at
+    # about 4 m/s, each particle moving 0.054 m/s as it passes; below 1.6 % after 2.5 s.
+    # The issue's 2 % is the xfail below.
     _, run, _ = still_water
     assert _peak_speed_after_1s(run) < 0.025 * np.sqrt(G * DEPTH)
 
 
-@pytest.mark.xfail(strict=True, reason="measured 0.054 m/s = 2.2 % of sqrt(g d) (issue Engine: 2 %)")
+@pytest.mark.xfail(strict=True, reason="measured 0.054 m/s = 2.2 % of sqrt(g d): the bottom-row slip (issue Engine: 2 %)")
 def test_peak_speed_below_2pct_of_shallow_water_speed_after_1s(still_water):
     _, run, _ = still_water
     assert _peak_speed_after_1s(run) < 0.02 * np.sqrt(G * DEPTH)

@@ -86,7 +86,8 @@ def test_no_fluid_behind_the_paddle_and_mass_conserved(tank, request):
     x = fields.x.values[-1][fluid]
     stroke = linear_waves.piston_stroke(H, T, D)
     assert x.min() > scene.wavemaker.x - 0.5 * stroke - 0.5 * scene.numerics.dx
-    assert np.all(run.fluid_mass.values == run.fluid_mass.values[0])
+    m = run.fluid_mass.values  # masses differ by depth: equal to round-off after re-sorts
+    assert np.allclose(m, m[0], rtol=1e-13, atol=0.0)
     assert float(run.max_density_deviation.max()) < 0.02
 
 

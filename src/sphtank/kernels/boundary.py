@@ -10,7 +10,7 @@ SHEPARD_MIN = 0.05  # (5.5): below this kernel coverage the continuity density i
 
 
 @njit(cache=True, parallel=True)
-def correct_boundary_density(rho, y, kind, bsum, form, beta, rho0, c0, b, gamma, g, uncorrected):
+def correct_boundary_density(rho, y, kind, bsum, form, beta, rho0, c0, b, gamma, g, uncorrected, clip):
     """Blend each boundary particle's continuity density with the fluid estimate,
     rho_b <- (1 - beta) rho_b + beta rho*   (5.4), then floor rho_b >= rho0 (section 4).
 
@@ -22,10 +22,16 @@ def correct_boundary_density(rho, y, kind, bsum, form, beta, rho0, c0, b, gamma,
     one whose kind k has uncorrected[k] != 0 (the particles of free bodies, by default:
     the blend makes their pressure follow the fluid instead of their own compression, and
     a free body's heave on the compressible water then gains energy; README).
+    A fluid particle whose pressure the momentum equation clips (clip[i] != 0: next to a
+    boundary, numerics.negative_pressure) gets the boundary particles' floor rho >= rho0 too:
+    fluid in contact with a boundary is never in tension, and its density keeps no memory
+    of an expansion that no pressure resisted.
     """
     inv_c2 = 1.0 / (c0 * c0)
     for i in prange(rho.shape[0]):
         if kind[i] == FLUID:
+            if clip[i] != 0 and rho[i] < rho0:
+                rho[i] = rho0
             continue
         r = rho[i]
         nf = bsum[B_COUNT, i]

@@ -16,8 +16,11 @@ def tait_density(p, rho0, b, gamma):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def update_pressure(rho, rho0, b, gamma, c0, p, pr, cs):
+def update_pressure(rho, rho0, b, gamma, c0, clip, p, pr, cs):
     """p (2.1), p/rho^2 for the momentum sum (3.2), local sound speed c0 (rho/rho0)^((gamma-1)/2) (2.4).
+    Where clip[i] != 0, pr = max(p, 0)/rho^2: particle i pulls on no neighbour (the
+    modes of numerics.negative_pressure set clip).  Boundary particles are floored at rho0,
+    so this only changes fluid in tension.
     gamma = 7 (the paper's) takes products instead of pow."""
     e = 0.5 * (gamma - 1.0)
     seven = gamma == 7.0
@@ -32,7 +35,10 @@ def update_pressure(rho, rho0, b, gamma, c0, p, pr, cs):
             pi = b * (s**gamma - 1.0)
             ci = c0 * s**e
         p[i] = pi
-        pr[i] = pi / (r * r)
+        if clip[i] != 0 and pi < 0.0:
+            pr[i] = 0.0
+        else:
+            pr[i] = pi / (r * r)
         cs[i] = ci
 
 

@@ -233,12 +233,15 @@ INDEX_MASK = 0x7FFFFFFF
 
 
 @njit(cache=True, parallel=True)
-def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count, n_moving):
+def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count, n_moving,
+                          near_boundary):
     """Neighbour lists within the reach 2h + skin (Verlet lists), rebuilt at every sort.
 
     nbr[i, :count[i]] are the neighbours j != i in cell-sorted order; the list is padded
     with i itself up to a multiple of LIST_PAD (the self pair contributes exactly zero).
     n_moving[i] counts the fluid and body neighbours (0: a boundary particle to skip).
+    near_boundary[i] = 1 for a fluid particle with a wall, paddle or body particle within
+    the reach (numerics.negative_pressure = near_boundaries), else 0.
     Returns the longest list; if it exceeds nbr.shape[1] the caller enlarges nbr and
     calls again."""
     n = x.shape[0]
@@ -254,6 +257,7 @@ def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count
         yi = y[i]
         cnt = 0
         mov = 0
+        bnd = 0
         for iy in range(max(ciy - span, 0), min(ciy + span, k.ncy - 1) + 1):
             row = iy * ncx
             for j in range(cell_start[row + max(cix - span, 0)],
@@ -266,8 +270,11 @@ def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count
                     cnt += 1
                     if kind[j] == FLUID or kind[j] >= BODY:
                         mov += 1
+                    if kind[j] != FLUID:
+                        bnd = 1
         count[i] = cnt
         n_moving[i] = mov
+        near_boundary[i] = bnd if kind[i] == FLUID else 0
         if cnt <= maxnb:
             for q in range(cnt, min(((cnt + LIST_PAD - 1) // LIST_PAD) * LIST_PAD, maxnb)):
                 nbr[i, q] = i

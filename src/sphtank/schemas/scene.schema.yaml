@@ -57,6 +57,27 @@ properties:
       xsph_epsilon: {type: number, minimum: 0, maximum: 1, default: 0.0, description: "XSPH velocity smoothing (method.md 3.6); 0 = off"}
       density_diffusion: {type: number, minimum: 0, maximum: 1, default: 0.0,
                           description: "delta-SPH density diffusion coefficient (Fourtakas et al. 2019 form; not in the paper); 0 = off"}
+      particle_mass:
+        enum: [hydrostatic, reference]
+        default: hydrostatic
+        description: >-
+          mass of the fluid, wall and paddle particles (ASSUMPTION; the paper does not say).
+          hydrostatic: m = rho(y) dx^2 with the initial hydrostatic density (2.6), so that every
+          particle's volume m/rho is its lattice cell; reference: m = rho0 dx^2 (SPHysics,
+          DualSPHysics), whose volumes are up to rho0 g d / c0^2 too small at the bed.
+          Body particles always have m = rho0 dx^2 (method.md Decisions).
+      negative_pressure:
+        enum: [near_boundaries, all, keep]
+        default: near_boundaries
+        description: >-
+          fluid pressure below zero in the momentum equation (3.2) (ASSUMPTION, not in the
+          paper). near_boundaries: a fluid particle with a wall, paddle or body particle
+          within 2h (+ the list skin) uses max(p, 0), so that a film one or two particles
+          thick over a body cannot go into tension (without it the film over a fixed top near
+          the SWL is tensile-unstable and the run stops); fluid elsewhere keeps its EOS
+          pressure. all: every fluid particle is clipped (a free surface then loses its
+          cohesion: surface particles drift to low density). keep: the EOS as written.
+          Probes and diagnostics report the EOS pressure in every mode.
       boundary_correction:
         type: object
         additionalProperties: false
