@@ -18,9 +18,12 @@ numerics:
   verlet_reset_every: 40
   xsph_epsilon: 0.0
   density_diffusion: 0.0
+  particle_mass: hydrostatic
+  negative_pressure: near_boundaries
   boundary_correction:
     form: mean_hydrostatic
     beta: 0.8
+    free_bodies: false
   cells_per_support: 2
   density_bound: 0.1
   sound_speed_depth: 0.6
@@ -55,3 +58,4 @@ fluid:
   gravity: 9.81
   gamma: 7.0
 bodies: []
+moorings: []
