@@ -71,10 +71,10 @@ study:
   W4_to_damping: 0.6        # m: ASSUMPTION, as in case 2
   damping_length: 1.5       # in L (paper: about 1.5 L)
   steady_periods: 6         # whole steady periods at every gauge after the transients
-  fixed_density_diffusion: 0.0   # delta-SPH of the fixed-body cases (0: none, as the paper). At
-                                 # dx = 0.02 the film over a fixed top near the SWL loses density until
-                                 # the run stops (d1 = -2, 0, 2 cm at 5.1, 6.2, 0.46 s); 0.1, as case 1,
-                                 # only delays it (d1 = 2 cm: 3.1 s)
+  fixed_density_diffusion: 0.0   # delta-SPH of the fixed-body cases (0: none, as the paper). Until
+                                 # session 5 the film over a fixed top near the SWL stopped the
+                                 # d1 = -2, 0, 2 cm cases at dx = 0.02; numerics.negative_pressure
+                                 # (near_boundaries, the default) cured it without delta-SPH
   snapshot_periods_before_end: 2   # Figs. 13, 16: snapshots at t0 + k T/4, t0 = end - 2 T
   studies:
     immersion:              # Tables 4-6, Figs. 10-11: lf 0.63 m, T 1.0 s, 700 kg/m3
