@@ -59,6 +59,16 @@ class BoundaryCorrection:
     free_bodies: bool = False  # correct the particles of free bodies too
 
 
+def sound_speed(coefficient: float, g: float, depth: float) -> float:
+    """c0 = coefficient sqrt(g d), m/s (method.md 2.3)."""
+    return coefficient * math.sqrt(g * depth)
+
+
+def tait_stiffness(c0: float, rho0: float, gamma: float) -> float:
+    """B = c0^2 rho0 / gamma, Pa (method.md 2.2)."""
+    return c0 * c0 * rho0 / gamma
+
+
 @dataclass(frozen=True)
 class Numerics:
     dx: float  # initial particle spacing, m
@@ -207,12 +217,12 @@ class Scene:
     def c0(self) -> float:
         """Reference speed of sound, m/s (method.md 2.3)."""
         n = self.numerics
-        return n.sound_speed_coefficient * math.sqrt(self.fluid.gravity * n.sound_speed_depth)
+        return sound_speed(n.sound_speed_coefficient, self.fluid.gravity, n.sound_speed_depth)
 
     @property
     def eos_b(self) -> float:
         """Tait stiffness B = c0^2 rho0 / gamma, Pa (method.md 2.2)."""
-        return self.c0**2 * self.fluid.reference_density / self.fluid.gamma
+        return tait_stiffness(self.c0, self.fluid.reference_density, self.fluid.gamma)
 
     def hash(self) -> str:
         """Content hash of the validated scene (defaults filled), 16 hex digits."""
@@ -553,8 +563,8 @@ def _check_moorings(doc: dict, derived: dict, problems: list) -> None:
         # centroid of the submerged part, exact for a density linear in depth (0.3 % above
         # rho0 at case 2's body, +0.9 % on its net buoyancy)
         num = doc["numerics"]
-        c0 = num["sound_speed_coefficient"] * math.sqrt(g * num["sound_speed_depth"])
-        rho_b = float(hydrostatic_density(max(depth - yb, 0.0), rho0, c0 * c0 * rho0 / gamma, gamma, g))
+        c0 = sound_speed(num["sound_speed_coefficient"], g, num["sound_speed_depth"])
+        rho_b = float(hydrostatic_density(max(depth - yb, 0.0), rho0, tait_stiffness(c0, rho0, gamma), gamma, g))
         buoyancy = rho_b * g * a_sub
         xg = b["center_of_gravity"][0]
         fixed = [None if ml.get("pretension", "auto") == "auto" else ml["pretension"] for ml in lines]

@@ -82,11 +82,12 @@ class Model:
             for kb, b in enumerate(scene.bodies):
                 if b.is_free:
                     self._uncorrected[BODY + kb] = 1
-        # fluid whose negative pressure the momentum equation clips (numerics.negative_pressure)
-        self.near_boundary = np.zeros(n, dtype=np.int8)  # refreshed at every sort
+        # fluid whose negative pressure the momentum equation clips (numerics.negative_pressure):
+        # near_boundary is refreshed at every sort; the other modes use a constant flag
+        self.near_boundary = np.zeros(n, dtype=np.int8)
         mode = num.negative_pressure
-        self.clip = (self.near_boundary if mode == "near_boundaries"
-                     else np.full(n, 1 if mode == "all" else 0, dtype=np.int8))
+        self._clip_all = None if mode == "near_boundaries" else np.full(n, 1 if mode == "all" else 0,
+                                                                          dtype=np.int8)
         self.scheme = integrator.make(num)
         wm = scene.wavemaker
         self.wavemaker = None if wm is None else wavemaker.make(wm, scene.water.depth, fl.gravity)
@@ -108,6 +109,12 @@ class Model:
         self.eos()
 
     # ------------------------------------------------------------------ pieces
+    @property
+    def clip(self):
+        """Per-particle flag: the momentum equation uses max(p, 0) and the density is floored
+        at rho0 (numerics.negative_pressure)."""
+        return self.near_boundary if self._clip_all is None else self._clip_all
+
     def eos(self):
         update_pressure(self.p.rho, self.k.rho0, self.k.b, self.k.gamma, self.k.c0, self.clip,
                         self.pressure, self.pr, self.cs)
