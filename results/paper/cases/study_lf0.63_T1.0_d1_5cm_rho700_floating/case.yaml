@@ -18,6 +18,8 @@ numerics:
   verlet_reset_every: 40
   xsph_epsilon: 0.0
   density_diffusion: 0.0
+  particle_mass: hydrostatic
+  negative_pressure: near_boundaries
   boundary_correction:
     form: mean_hydrostatic
     beta: 0.8
@@ -38,7 +40,7 @@ wavemaker:
     drift_periods: 4.0
     limit_acceleration: 2.0
     gauge_offset: 0.05
-  stroke: 0.05189867075919779
+  stroke: 0.051702388728969456
   hinge_height: 0.0
   phase: 0.0
 damping:
