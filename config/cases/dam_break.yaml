@@ -16,6 +16,10 @@ numerics:
   alpha: 0.1                   # assumption: violent flow, the usual dam-break value
   cfl: 0.2
   integrator: verlet
+  density_bound: 0.2           # guard (default 0.1): where the surge hits the right wall (t = 0.7 s) the
+                               # corner particles compress by about v / c0 (water hammer): 8.3 % at
+                               # dx = 0.02, past 10 % at dx = 0.01 (measured: the paper profile's run
+                               # stopped on the default bound at 0.69 s)
 run:
   duration: 1.0
 output:
