@@ -536,7 +536,8 @@ TESTS = (
     "argmin over lf/L of transmitted_height_1 is the study's point closest to 0.4 or lies within 0.05 "
     "of 0.4, AND it is also the argmax of reflected_height.",
     "over increasing density, transmitted_height_1 decreases strictly AND sway_max - sway_min and "
-    "roll_max - roll_min increase strictly.",
+    "roll_max - roll_min increase strictly. The seaward extremes sway_max and roll_max are listed "
+    "beside the ranges but do not enter the verdict: the paper does not say which amplitude it means.",
 )
 
 
@@ -589,7 +590,7 @@ def conclusions(immersion, length, density, md_path):
         fx[["d1_cm", "paper_Hr_cm", "sph_Hr_cm", "paper_Ht1_cm", "sph_Ht1_cm"]]
         .rename(columns=lambda c: c.replace("paper_", "paper_T6_fixed_")),
         ln[["relative_length", "body_length_m", "wave_period_s", "Hr_cm", "Ht1_cm"]],
-        dn[["density_kg_m3", "Ht1_cm", "sway_range_m", "roll_range_rad"]],
+        dn[["density_kg_m3", "Ht1_cm", "sway_range_m", "roll_range_rad", "sway_max_m", "roll_max_rad"]],
     )
     mismatch = paper_floating_mismatch()
     paper_text = (
