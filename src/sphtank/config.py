@@ -330,7 +330,7 @@ def _check_geometry(doc: dict) -> dict:
     for key, size in (("tank.length", length), ("tank.height", height), ("water.depth", water["depth"])):
         if size < 4 * dx:
             problems.append(f"{key} = {size!r}: must hold at least 4 particle spacings "
-                            f"(>= {4 * dx!r} at numerics.dx = {dx!r})")
+                            f"(>= {4 * dx:.4g} at numerics.dx = {dx!r})")
     wm = doc.get("wavemaker")
     if wm is not None:
         if "motion_file" not in wm:
@@ -373,8 +373,8 @@ def _check_geometry(doc: dict) -> dict:
         x0, x1, y0, y1 = v[:, 0].min(), v[:, 0].max(), v[:, 1].min(), v[:, 1].max()
         for what, size in (("width", x1 - x0), ("height", y1 - y0)):
             if size < 3 * dx:
-                problems.append(f"{key}.{what} = {size!r}: narrower than three particle spacings "
-                                f"(must be >= {3 * dx!r} at numerics.dx = {dx!r})")
+                problems.append(f"{key}.{what} = {size:.4g}: narrower than three particle spacings "
+                                f"(must be >= {3 * dx:.4g} at numerics.dx = {dx!r})")
         if x0 < 2 * dx or x1 > length - 2 * dx:
             problems.append(f"{key}: spans x = {x0:.4g} .. {x1:.4g} m; must lie inside the tank, "
                             f"2 dx from its walls ({2 * dx:.4g} .. {length - 2 * dx:.4g})")

@@ -62,7 +62,9 @@ def test_body_inputs_are_checked(load_case):
 
     with pytest.raises(config.SceneError, match=r"bodies\[0\] \(b\).*under or on the bed"):
         load_case("still_water", bodies=[{"name": "b", "center": [3.0, 0.05], "width": 0.4, "height": 0.15}])
-    with pytest.raises(config.SceneError, match="narrower than three particle spacings"):
+    # the value as the user wrote it, not a float's round-off tail (0.040000000000000036)
+    with pytest.raises(config.SceneError, match=r"width = 0\.04: narrower than three particle spacings "
+                                                r"\(must be >= 0\.06 at numerics\.dx = 0\.02\)"):
         load_case("still_water", bodies=[{"name": "b", "center": [3.0, 0.4], "width": 0.04, "height": 0.15}])
     with pytest.raises(config.SceneError, match=r"bodies\[1\] \(c\): overlaps bodies\[0\] \(b\)"):
         load_case("still_water", bodies=[{"name": "b", "center": [3.0, 0.4], "width": 0.4, "height": 0.15},
