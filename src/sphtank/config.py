@@ -372,7 +372,7 @@ def _check_geometry(doc: dict) -> dict:
         v = geometry.outline(b)
         x0, x1, y0, y1 = v[:, 0].min(), v[:, 0].max(), v[:, 1].min(), v[:, 1].max()
         for what, size in (("width", x1 - x0), ("height", y1 - y0)):
-            if size < 3 * dx:
+            if size < 3 * dx * (1 - 1e-9):   # the outline's round-off must not reject 3 dx itself
                 problems.append(f"{key}.{what} = {size:.4g}: narrower than three particle spacings "
                                 f"(must be >= {3 * dx:.4g} at numerics.dx = {dx!r})")
         if x0 < 2 * dx or x1 > length - 2 * dx:

@@ -66,6 +66,9 @@ def test_body_inputs_are_checked(load_case):
     with pytest.raises(config.SceneError, match=r"width = 0\.04: narrower than three particle spacings "
                                                 r"\(must be >= 0\.06 at numerics\.dx = 0\.02\)"):
         load_case("still_water", bodies=[{"name": "b", "center": [3.0, 0.4], "width": 0.04, "height": 0.15}])
+    # exactly three spacings is allowed (the outline's coordinates carry round-off)
+    assert load_case("still_water", bodies=[{"name": "b", "center": [2.23, 0.4], "width": 0.06,
+                                             "height": 0.15}]).bodies[0].width == pytest.approx(0.06)
     with pytest.raises(config.SceneError, match=r"bodies\[1\] \(c\): overlaps bodies\[0\] \(b\)"):
         load_case("still_water", bodies=[{"name": "b", "center": [3.0, 0.4], "width": 0.4, "height": 0.15},
                                          {"name": "c", "center": [3.2, 0.45], "width": 0.4, "height": 0.15}])
