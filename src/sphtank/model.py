@@ -132,7 +132,7 @@ class Model:
             longest = build_neighbour_lists(p.x, p.y, p.kind, self.cell_of, self.cell_start, k,
                                             self._reach2, self.nbr, self.nbr_count, self.nbr_moving,
                                             self.near_boundary)
-            if longest <= self.nbr.shape[1]:
+            if longest < self.nbr.shape[1]:   # complete only below the width
                 break
             width = ((int(longest * 1.25) + LIST_PAD - 1) // LIST_PAD + 1) * LIST_PAD
             self.nbr = np.zeros((p.n, width), dtype=np.int32)

@@ -111,3 +111,35 @@ def test_fast_pair_kernel_equals_reference_loop(load_case, extras):
     np.testing.assert_allclose(m.bsum, bsum, rtol=1e-11, atol=1e-9)
     # |mu|max: the fast kernel's 8-norm bound lies between the max and 1.6 times it
     assert np.all(m.mu_max >= ref[5] * (1 - 1e-12)) and np.all(m.mu_max <= 1.6 * ref[5] + 1e-12)
+
+
+@pytest.mark.parametrize("start_width", [None, 8])
+def test_neighbour_lists_hold_exactly_the_pairs_within_the_reach(load_case, start_width):
+    """The Verlet lists (branch-free build) against a k-d tree in a developed dam break
+    with a body: same neighbours, counts of moving neighbours, boundary flags and padding;
+    a row too narrow for the longest list (start_width 8) is widened, not truncated."""
+    from sphtank.kernels.rates import BODY, FLUID, LIST_PAD
+
+    scene = config.replace(load_case("dam_break"), numerics={"dx": 0.04}, output={"snapshot_times": []},
+                           bodies=[{"name": "box", "center": [1.6, 0.3], "width": 0.4, "height": 0.2}])
+    m = Model(scene)
+    for _ in range(300):
+        m.advance(m.prepare())
+    if start_width is not None:
+        m.nbr = np.zeros((m.p.n, start_width), dtype=np.int32)
+    m.sort()
+    p = m.p
+    assert m.nbr.shape[1] > m.nbr_count.max()
+    tree = cKDTree(np.c_[p.x, p.y])
+    reach = np.sqrt(m._reach2)
+    for i in range(p.n):
+        cnt = m.nbr_count[i]
+        got = m.nbr[i, :cnt]
+        sure = set(tree.query_ball_point([p.x[i], p.y[i]], reach * (1 - 1e-9))) - {i}
+        maybe = set(tree.query_ball_point([p.x[i], p.y[i]], reach * (1 + 1e-9))) - {i}
+        assert len(set(got)) == cnt and sure <= set(got) <= maybe
+        kinds = p.kind[got]
+        assert m.nbr_moving[i] == np.count_nonzero((kinds == FLUID) | (kinds >= BODY))
+        assert m.near_boundary[i] == (p.kind[i] == FLUID and np.any(kinds != FLUID))
+        padded = min(-(-cnt // LIST_PAD) * LIST_PAD, m.nbr.shape[1])
+        assert np.all(m.nbr[i, cnt:padded] == i)
