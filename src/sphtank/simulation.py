@@ -300,8 +300,12 @@ class Progress:
         m = sim.model
         frac = m.time / sim.stop_time
         wall = _time.perf_counter() - sim.wall_start
-        rate = m.steps / wall if wall > 0 else 0.0
-        eta = wall * (1 - frac) / frac if frac > 0 else math.inf
+        # rate and ETA from this run only: a resumed run starts at run_start_step / run_start_time
+        steps = m.steps - sim.run_start_step
+        done = (m.time - sim.run_start_time) / (sim.stop_time - sim.run_start_time) \
+            if sim.stop_time > sim.run_start_time else 1.0
+        rate = steps / wall if wall > 0 else 0.0
+        eta = wall * (1 - done) / done if done > 0 else math.inf
         line = (f"{sim.model.scene.name}: t = {m.time:.3f} / {sim.stop_time:.3f} s ({100 * frac:.0f} %), "
                 f"step {m.steps}, dt = {m.last_dt:.2e} s, {rate:.0f} steps/s, ETA {eta:.0f} s")
         if self.tty and (wall - self._last_tty > 0.5 or force):
@@ -325,6 +329,8 @@ class Simulation:
         self.outputs: dict = {}
         self.callbacks: dict = {}
         self.wall_start = None
+        self.run_start_step = 0  # step and simulated time (s) at which this run (or resume) started
+        self.run_start_time = 0.0
         self.wall_time = 0.0
         self.resumed_wall_time = 0.0  # wall time of the runs before a resume, s
         self.status = "not started"
@@ -405,6 +411,8 @@ class Simulation:
         prog = progress if isinstance(progress, Progress) else (Progress(m.scene.output.progress_every)
                                                                  if progress else None)
         self.wall_start = _time.perf_counter()
+        self.run_start_step = m.steps
+        self.run_start_time = m.time
         self.status = "running"
         try:
             if m.sorts == 0:
