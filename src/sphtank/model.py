@@ -40,7 +40,7 @@ class Model:
         # cell grid over the tank and its walls; cps cells per support 2h + skin
         cps = num.cells_per_support
         s = (2.0 * h + self.skin) / cps
-        margin = (scene_fill.WALL_LAYERS + 1) * num.dx
+        margin = (scene_fill.wall_layers(num) + 1) * num.dx
         x0, y0 = -margin, -margin
         x1 = scene.tank.length + margin
         y1 = max(scene.tank.height, scene.water.depth) + 2.0 * h

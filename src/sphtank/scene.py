@@ -1,5 +1,8 @@
-"""Lattice fill of a scene: water at hydrostatic density, two layers of wall particles."""
+"""Lattice fill of a scene: water at hydrostatic density, two layers of wall particles
+(more where the kernel support 2h reaches past them)."""
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -8,7 +11,19 @@ from .config import Scene
 from .kernels.eos import hydrostatic_density
 from .particles import BODY, FLUID, PADDLE, WALL, Particles, concatenate
 
-WALL_LAYERS = 2
+WALL_LAYERS = 2  # the paper's (h = 1.5 dx); wall_layers() adds layers for wider kernels
+
+
+def wall_layers(numerics) -> int:
+    """Layers of boundary particles on walls, paddle and bodies (method.md 4).
+
+    The first fluid row rests dx/2 off the wall line and layer k lies (k - 1/2) dx
+    behind it, k dx from that row; the layers that row's support 2h reaches are those
+    with k dx < 2h.  Two for h/dx <= 1.5 (the paper's), three up to 2.0, four up to 2.5:
+    with only two at h = 2 dx the wall lacks a third of the density sum it needs, and
+    the water sinks through the bed within 0.1 s.
+    """
+    return max(WALL_LAYERS, math.ceil(2.0 * numerics.h_over_dx - 1e-9) - 1)
 
 
 def lattice(x_min, x_max, y_min, y_max, dx):
@@ -43,9 +58,9 @@ def fluid_block(scene: Scene):
 
 
 def tank_walls(scene: Scene):
-    """Two layers of fixed boundary particles on the bed and both side walls, on the
-    fluid lattice continued outwards: the first layer dx/2 outside the wall line, the
-    second dx further out, corners filled (as DualSPHysics lays them out).  Each has
+    """Two layers (wall_layers) of fixed boundary particles on the bed and both side
+    walls, on the fluid lattice continued outwards: the first layer dx/2 outside the wall
+    line, each next one dx further out, corners filled (as DualSPHysics lays them out).  Each has
     a hydrostatic density where it touches the initial water, and m from lattice_mass.
 
     (A first layer staggered by dx/2 along the wall, so that the fluid rests in its
@@ -54,7 +69,7 @@ def tank_walls(scene: Scene):
     """
     t, n, w, f = scene.tank, scene.numerics, scene.water, scene.fluid
     dx = n.dx
-    th = WALL_LAYERS * dx
+    th = wall_layers(n) * dx
     bx, by = lattice(-th, t.length + th, -th, 0.0, dx)  # bed, corners included
     lx, ly = lattice(-th, 0.0, 0.0, t.height, dx)
     rx, ry = lattice(t.length, t.length + th, 0.0, t.height, dx)
@@ -67,12 +82,13 @@ def tank_walls(scene: Scene):
 
 
 def paddle(scene: Scene):
-    """Two layers of moving boundary particles behind the paddle face x_p, from the bed up
-    to the wall height: x = x_p - dx/2 and x_p - 3 dx/2 (method.md 4, 8); m from lattice_mass."""
+    """Two layers (wall_layers) of moving boundary particles behind the paddle face x_p,
+    from the bed up to the wall height: x = x_p - dx/2, x_p - 3 dx/2, ... (method.md 4,
+    8); m from lattice_mass."""
     t, n, w, f = scene.tank, scene.numerics, scene.water, scene.fluid
     dx = n.dx
     xp = scene.wavemaker.x
-    x, y = lattice(xp - WALL_LAYERS * dx, xp, 0.0, t.height, dx)
+    x, y = lattice(xp - wall_layers(n) * dx, xp, 0.0, t.height, dx)
     rho = np.where(y < w.depth, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
                                                     scene.eos_b, f.gamma, f.gravity), f.reference_density)
     return dict(x=x, y=y, rho=rho, mass=lattice_mass(scene, rho), kind=np.full(x.size, PADDLE))
@@ -104,14 +120,14 @@ def _lattice_near(scene: Scene, v, margin):
 
 
 def body_particles(scene: Scene, index: int):
-    """Two layers of boundary particles inside a body's represented outline, on the fluid
-    lattice (so the fluid meets each face of a rectangle dx/2 outside it, as at the walls):
-    the lattice points inside the outline less than 2 dx from it; kind BODY + index,
-    m = rho0 dx^2."""
+    """Two layers (wall_layers) of boundary particles inside a body's represented outline,
+    on the fluid lattice (so the fluid meets each face of a rectangle dx/2 outside it, as
+    at the walls): the lattice points inside the outline less than wall_layers dx from
+    it; kind BODY + index, m = rho0 dx^2."""
     dx, f, w = scene.numerics.dx, scene.fluid, scene.water
     v = represented_outline(scene, index)
     x, y = _lattice_near(scene, v, 0.0)
-    keep = geometry.contains(v, x, y) & (geometry.distance(v, x, y) < WALL_LAYERS * dx)
+    keep = geometry.contains(v, x, y) & (geometry.distance(v, x, y) < wall_layers(scene.numerics) * dx)
     x, y = x[keep], y[keep]
     rho = np.where(y < w.depth, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
                                                     scene.eos_b, f.gamma, f.gravity), f.reference_density)

@@ -96,3 +96,38 @@ def test_gauge_reads_initial_level_well_below_dx(still_water):
     # at t = 0 the lattice fills exactly 0 <= y <= d: the coverage-1/2 surface is at y = d
     scene, run, _ = still_water
     assert float(abs(run.elevation.isel(time=0)).max()) < 0.05 * scene.numerics.dx
+
+
+@pytest.mark.parametrize("h_over_dx,layers", [(1.3, 2), (1.5, 2), (2.0, 3), (2.5, 4)])
+def test_wider_kernels_get_the_wall_layers_their_support_needs(h_over_dx, layers):
+    # layer k lies k dx from the first fluid row; the support 2h reaches those with k dx < 2h
+    from sphtank import config, scene as scene_fill
+    from conftest import CASES
+
+    scene = config.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.04, "h_over_dx": h_over_dx}})
+    assert scene_fill.wall_layers(scene.numerics) == layers
+    walls = scene_fill.tank_walls(scene)
+    assert np.isclose(walls["y"].min(), -(layers - 0.5) * 0.04)
+
+
+@pytest.mark.parametrize("h_over_dx", [2.0, 2.5])
+def test_still_water_holds_with_a_wide_kernel(tmp_path, h_over_dx):
+    # With two wall layers at h = 2 dx the bed lacked a third of its density sum and the
+    # water sank through it at 0.16 s; with the layers its support needs it holds
+    # (measured over 2 s at dx = 0.04: p at 0.1 and 0.3 m +0.3 and +0.7 % at h = 2 dx,
+    # peak speed after 1 s 0.5 % (2 dx) and 1.3 % (2.5 dx) of sqrt(g d))
+    from sphtank import config
+    from conftest import CASES
+
+    scene = config.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.04, "h_over_dx": h_over_dx},
+                                                     "run": {"duration": 2.0},
+                                                     "output": {"snapshot_times": [2.0]}})
+    sim = simulation.from_scene(scene, tmp_path)
+    sim.run()
+    run = xr.open_dataset(tmp_path / "run.nc", engine="netcdf4")
+    fields = xr.open_dataset(tmp_path / "fields.nc", engine="netcdf4")
+    assert float(fields.y.where(fields.kind == 0).min()) > -0.02
+    for probe, y in (("p_0.1", 0.1), ("p_0.3", 0.3)):
+        assert abs(_mean_last_second(run, probe) / (RHO0 * G * (DEPTH - y)) - 1.0) < 0.02
+    after = run.max_speed.where(run.time >= 1.0, drop=True)
+    assert float(after.max()) < 0.025 * np.sqrt(G * DEPTH)
