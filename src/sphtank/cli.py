@@ -69,7 +69,8 @@ def cmd_check(args):
     for _ in range(n_probe):
         model.advance(model.prepare())
     per_step = (time.perf_counter() - t0) / n_probe
-    steps = scene.run.duration / dt
+    relax = scene.numerics.relaxation_time
+    steps = (scene.run.duration + relax) / dt
     c = model.p.counts()
     print(f"scene {scene.name}: valid ({scene.hash()})")
     print(f"  particles: {c['total']} (fluid {c['fluid']}, wall {c['wall']}, paddle {c['paddle']}, body {c['body']})")
@@ -86,7 +87,8 @@ def cmd_check(args):
         print(f"  line {ml.name} ({ml.body}): fairlead ({ml.fairlead[0]:.4f}, {ml.fairlead[1]:.4f}) m, anchor "
               f"({ml.anchor[0]:.4f}, {ml.anchor[1]:.4f}) m, length {ml.initial_length:.4f} m, "
               f"kt {ml.stiffness:.4g} N/m, pretension {ml.pretension:.4g} N/m")
-    print(f"  first dt = {dt:.4e} s; about {steps:.0f} steps for {scene.run.duration} s")
+    print(f"  first dt = {dt:.4e} s; about {steps:.0f} steps for {scene.run.duration} s"
+          + (f" after {relax} s of relaxation before t = 0" if relax > 0 else ""))
     print(f"  {per_step * 1e3:.2f} ms per step on {threads} thread(s) -> estimated wall time "
           f"{steps * per_step:.0f} s (+ {compile_s:.1f} s start-up)")
     return 0

@@ -86,6 +86,8 @@ class Numerics:
     boundary_correction: BoundaryCorrection
     cells_per_support: int  # neighbour cells per 2h
     density_bound: float  # guard on |rho/rho0 - 1|, -
+    relaxation_time: float = 0.0  # damped settling of the fluid before t = 0, s (0 = none)
+    relaxation_tau: float = 0.3  # its velocity damping time constant, s
 
     @property
     def h(self) -> float:

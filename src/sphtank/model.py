@@ -16,7 +16,7 @@ from .config import Scene
 from .kernels import wendland
 from .kernels.boundary import FORMS, correct_boundary_density
 from .kernels.cells import permute_rows, sort_by_cell
-from .kernels.damping import damp_velocities
+from .kernels.damping import damp_velocities, settle_fluid
 from .kernels.eos import update_pressure
 from .kernels.interpolate import surface_elevation
 from .kernels.paddle import move_flap, move_piston
@@ -182,6 +182,38 @@ class Model:
                           self.scene.wavemaker.hinge_height, value, rate)
             else:
                 move_piston(p.x, p.vx, p.x_ref, p.kind, value, rate)
+
+    def relax(self, duration: float, tau: float, check=None) -> int:
+        """Settle the fluid before t = 0 (numerics.relaxation_time, relaxation_tau; s).
+
+        Walls, paddle and bodies are held where they start (no paddle motion, no
+        absorption, no body dynamics); the fluid is stepped for `duration` with its
+        velocities damped by exp(-dt/tau) each step, then set to rest.  Positions and
+        densities keep what they reached: the lattice's bottom row, which starts above the
+        bed particles, has slid into their hollows (README, engine notes).  Time and step
+        count start again from 0.  check(), if given, runs after every step (the guards).
+        Returns the number of relaxation steps.
+        """
+        held = self.bodies, self.wavemaker, self._absorbing
+        self.bodies, self.wavemaker, self._absorbing = None, None, False
+        steps = 0
+        try:
+            while self.time < duration - 1e-12:
+                dt = min(self.prepare(), duration - self.time)
+                self.advance(dt)
+                p = self.p
+                settle_fluid(p.kind, p.vx, p.vy, p.vx_old, p.vy_old, math.exp(-dt / tau))
+                steps += 1
+                if check is not None:
+                    check()
+        finally:
+            self.bodies, self.wavemaker, self._absorbing = held
+        p = self.p
+        settle_fluid(p.kind, p.vx, p.vy, p.vx_old, p.vy_old, 0.0)
+        self.time, self.steps, self.last_dt = 0.0, 0, 0.0
+        self._moved = math.inf  # re-sort: the bodies' particle index follows the new order
+        self.sort()
+        return steps
 
     # ------------------------------------------------------------------ a step
     def prepare(self) -> float:

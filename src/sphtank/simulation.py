@@ -406,6 +406,16 @@ class Simulation:
         for w in self.outputs.values():
             w.finalize(self, status)
 
+    def _relax(self, duration, tau):
+        """The fluid's settling before t = 0 (Model.relax), under the run's guards."""
+        m = self.model
+        try:
+            steps = m.relax(duration, tau, check=self._check)
+        except InstabilityError as e:
+            raise InstabilityError(f"during the relaxation before t = 0 ({e.time:.6f} s of "
+                                   f"{duration} s): {e}", e.time, e.step, e.particle, e.quantity) from None
+        log.info(f"relaxed the fluid for {duration} s before t = 0 (tau = {tau} s, {steps} steps)")
+
     def run(self, progress: bool | Progress = False):
         m = self.model
         prog = progress if isinstance(progress, Progress) else (Progress(m.scene.output.progress_every)
@@ -417,6 +427,9 @@ class Simulation:
         try:
             if m.sorts == 0:
                 m.sort()  # the cell list that probes and gauges read
+            num = m.scene.numerics
+            if m.steps == 0 and m.time == 0.0 and num.relaxation_time > 0.0:
+                self._relax(num.relaxation_time, num.relaxation_tau)
             if m.steps == 0:
                 self._fire()
             while m.time < self.stop_time - 1e-12:

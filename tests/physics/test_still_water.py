@@ -131,3 +131,48 @@ def test_still_water_holds_with_a_wide_kernel(tmp_path, h_over_dx):
         assert abs(_mean_last_second(run, probe) / (RHO0 * G * (DEPTH - y)) - 1.0) < 0.02
     after = run.max_speed.where(run.time >= 1.0, drop=True)
     assert float(after.max()) < 0.025 * np.sqrt(G * DEPTH)
+
+
+def test_relaxation_before_t0_settles_the_bottom_row_and_calms_still_water(tmp_path):
+    # numerics.relaxation_time (off by default): 4 s of damped settling (tau 0.3 s) lets
+    # the bottom row slide into the bed's hollows before t = 0.  Measured over 5 s at
+    # dx = 0.02: peak speed after 1 s 0.027 m/s = 1.1 % of sqrt(g d) (2.2 % without), p at
+    # 0.1 and 0.3 m +0.7 and +1.0 % over the last second.
+    from sphtank import config
+    from conftest import CASES
+
+    scene = config.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.02, "relaxation_time": 4.0},
+                                                     "run": {"duration": 3.0},
+                                                     "output": {"snapshot_times": [0.0]}})
+    sim = simulation.from_scene(scene, tmp_path)
+    sim.run()
+    run = xr.open_dataset(tmp_path / "run.nc", engine="netcdf4")
+    fields = xr.open_dataset(tmp_path / "fields.nc", engine="netcdf4")
+    assert float(run.time[0]) == 0.0 and float(run.max_speed.isel(time=0)) == 0.0
+    # the bottom row sits in the hollows: x phase against the bed columns near 1/2
+    fluid = fields.kind.values == 0
+    x, y = fields.x.values[0, fluid], fields.y.values[0, fluid]
+    phase = ((x[y < 0.02] - 0.01) / 0.02) % 1.0
+    assert np.mean(np.minimum(phase, 1.0 - phase)) > 0.4
+    after = run.max_speed.where(run.time >= 1.0, drop=True)
+    assert float(after.max()) < 0.02 * np.sqrt(G * DEPTH)
+    for probe, yp in (("p_0.1", 0.1), ("p_0.3", 0.3)):
+        assert abs(_mean_last_second(run, probe) / (RHO0 * G * (DEPTH - yp)) - 1.0) < 0.02
+
+
+def test_relaxation_holds_the_paddle_and_a_moored_body(load_case):
+    from sphtank.model import Model
+
+    scene = load_case("peng2013", numerics={"dx": 0.04, "relaxation_time": 0.3})
+    m = Model(scene)
+    m.sort()
+    solid = m.p.kind != 0
+    before = dict(zip(m.p.pid[solid], zip(m.p.x[solid], m.p.y[solid])))
+    q = m.bodies.q.copy()
+    steps = m.relax(0.3, 0.3)
+    assert steps > 100 and m.time == 0.0 and m.steps == 0
+    solid = m.p.kind != 0
+    for pid, x, y in zip(m.p.pid[solid], m.p.x[solid], m.p.y[solid]):
+        assert (x, y) == before[pid]
+    assert np.array_equal(m.bodies.q, q) and not m.bodies.v.any()
+    assert not m.p.vx[m.p.kind == 0].any() and not m.p.vy[m.p.kind == 0].any()

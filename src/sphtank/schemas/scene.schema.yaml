@@ -98,6 +98,10 @@ properties:
                           description: "neighbour cells per kernel support 2h (1: cells 2h, 3x3 scan; 2: cells h, 5x5 scan)"}
       density_bound: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1,
                       description: "guard: a fluid density deviation |rho/rho0 - 1| beyond this stops the run"}
+      relaxation_time: {type: number, minimum: 0, maximum: 100,
+                        description: "s of damped settling of the fluid before t = 0, walls, paddle and bodies held; absent or 0: none"}
+      relaxation_tau: {type: number, exclusiveMinimum: 0, maximum: 100,
+                       description: "s, the settling's velocity damping time constant; absent: 0.3"}
   run:
     type: object
     additionalProperties: false
