@@ -117,6 +117,9 @@ def test_a_wave_within_both_limits_does_not_warn(load_case):
      r"bodies\[0\] \(b\): spans x = -0.1 .. 0.3 m; must lie inside the tank, 2 dx from its walls"),
     ({"probes": [{"name": "p", "x": 8.0, "y": 0.1}]}, "still_water",
      r"probes\[0\] \(p\) at \(8.0, 0.1\): outside the tank; must have 0 <= x <= 7.0"),
+    ({"numerics": {"relaxation_time": -1.0}}, "still_water", r"numerics.relaxation_time = -1.0: must be >= 0"),
+    ({"numerics": {"relaxation_time": 1.0}}, "dam_break",
+     r"numerics.relaxation_time = 1.0: the water \(x 0 to 1 m\) does not reach from wall to wall"),
 ])
 def test_more_bad_input_fails_before_compute_naming_the_key(load_case, overrides, case, match):
     # (issue "Robust": non-positive sizes and periods, a body outside the tank or overlapping

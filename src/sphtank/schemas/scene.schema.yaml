@@ -99,7 +99,7 @@ properties:
       density_bound: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1,
                       description: "guard: a fluid density deviation |rho/rho0 - 1| beyond this stops the run"}
       relaxation_time: {type: number, minimum: 0, maximum: 100,
-                        description: "s of damped settling of the fluid before t = 0, walls, paddle and bodies held; absent or 0: none"}
+                        description: "s of damped settling of the fluid before t = 0, walls, paddle and bodies held (water at rest across the tank only); absent or 0: none"}
       relaxation_tau: {type: number, exclusiveMinimum: 0, maximum: 100,
                        description: "s, the settling's velocity damping time constant; absent: 0.3"}
   run:
