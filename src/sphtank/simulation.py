@@ -299,8 +299,9 @@ class Progress:
     def __call__(self, sim, force=False):
         m = sim.model
         frac = m.time / sim.stop_time
-        wall = _time.perf_counter() - sim.wall_start
-        # rate and ETA from this run only: a resumed run starts at run_start_step / run_start_time
+        wall = _time.perf_counter() - sim.run_start_wall
+        # rate and ETA from this run only: a resumed run starts at run_start_step / run_start_time,
+        # and a relaxation before t = 0 is not part of it
         steps = m.steps - sim.run_start_step
         done = (m.time - sim.run_start_time) / (sim.stop_time - sim.run_start_time) \
             if sim.stop_time > sim.run_start_time else 1.0
@@ -331,6 +332,7 @@ class Simulation:
         self.wall_start = None
         self.run_start_step = 0  # step and simulated time (s) at which this run (or resume) started
         self.run_start_time = 0.0
+        self.run_start_wall = None  # perf_counter there (after any relaxation), s
         self.wall_time = 0.0
         self.resumed_wall_time = 0.0  # wall time of the runs before a resume, s
         self.status = "not started"
@@ -420,7 +422,7 @@ class Simulation:
         m = self.model
         prog = progress if isinstance(progress, Progress) else (Progress(m.scene.output.progress_every)
                                                                  if progress else None)
-        self.wall_start = _time.perf_counter()
+        self.wall_start = self.run_start_wall = _time.perf_counter()
         self.run_start_step = m.steps
         self.run_start_time = m.time
         self.status = "running"
@@ -430,6 +432,7 @@ class Simulation:
             num = m.scene.numerics
             if m.steps == 0 and m.time == 0.0 and num.relaxation_time > 0.0:
                 self._relax(num.relaxation_time, num.relaxation_tau)
+                self.run_start_wall = _time.perf_counter()
             if m.steps == 0:
                 self._fire()
             while m.time < self.stop_time - 1e-12:
