@@ -21,7 +21,7 @@ def wall_layers(numerics) -> int:
     behind it, k dx from that row; the layers that row's support 2h reaches are those
     with k dx < 2h.  Two for h/dx <= 1.5 (the paper's), three up to 2.0, four up to 2.5:
     with only two at h = 2 dx the wall lacks a third of the density sum it needs, and
-    the water sinks through the bed within 0.1 s.
+    still water sinks through the bed at 0.16 s.
     """
     return max(WALL_LAYERS, math.ceil(2.0 * numerics.h_over_dx - 1e-9) - 1)
 
@@ -60,8 +60,9 @@ def fluid_block(scene: Scene):
 def tank_walls(scene: Scene):
     """Two layers (wall_layers) of fixed boundary particles on the bed and both side
     walls, on the fluid lattice continued outwards: the first layer dx/2 outside the wall
-    line, each next one dx further out, corners filled (as DualSPHysics lays them out).  Each has
-    a hydrostatic density where it touches the initial water, and m from lattice_mass.
+    line, each next one dx further out, corners filled (as DualSPHysics lays them out).
+    Each has a hydrostatic density where it touches the initial water, and m from
+    lattice_mass.
 
     (A first layer staggered by dx/2 along the wall, so that the fluid rests in its
     hollows, was tried: the fluid then settles by 1-4 mm at the start and still water
