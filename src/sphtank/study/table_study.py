@@ -266,6 +266,9 @@ def table5(immersion, csv_path, md_path):
             "E_loss = 1 - E_reflected - E_transmitted, with Hi the separated (three-gauge) incident "
             "height, sph_Hi_cm; the paper does not state its normalisation, this one reproduces "
             "every row of Table 5 from Table 4 within 0.01 (NOTES.md). diff_ = ours - paper. "
+            "E_loss is not all lost at the body: it also holds what the waves lose on their way "
+            "from W1-W2 to W3, metres apart (the empty tank's first harmonic decays by about "
+            "5 %/m of height here, see the README's wave-tank notes). "
             + _spacing_text(immersion))
     return _write_floating(table5_frame, immersion, "Table 5: floating body, energy fluxes against immersion d1",
                            text, csv_path, md_path)
