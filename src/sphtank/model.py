@@ -194,6 +194,7 @@ class Model:
         count start again from 0.  check(), if given, runs after every step (the guards).
         Returns the number of relaxation steps.
         """
+        p = self.p
         held = self.bodies, self.wavemaker, self._absorbing
         self.bodies, self.wavemaker, self._absorbing = None, None, False
         steps = 0
@@ -201,18 +202,15 @@ class Model:
             while self.time < duration - 1e-12:
                 dt = min(self.prepare(), duration - self.time)
                 self.advance(dt)
-                p = self.p
                 settle_fluid(p.kind, p.vx, p.vy, p.vx_old, p.vy_old, math.exp(-dt / tau))
                 steps += 1
                 if check is not None:
                     check()
         finally:
             self.bodies, self.wavemaker, self._absorbing = held
-        p = self.p
         settle_fluid(p.kind, p.vx, p.vy, p.vx_old, p.vy_old, 0.0)
         self.time, self.steps, self.last_dt = 0.0, 0, 0.0
-        self._moved = math.inf  # re-sort: the bodies' particle index follows the new order
-        self.sort()
+        self.sort()  # the bodies' particle index follows the order the relaxation left
         return steps
 
     # ------------------------------------------------------------------ a step

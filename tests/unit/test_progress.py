@@ -1,4 +1,5 @@
 """Progress reports the rate and ETA of the run in hand, also after a resume from a checkpoint."""
+import io
 import re
 import time
 from types import SimpleNamespace
@@ -22,7 +23,7 @@ def _numbers(caplog):
 def test_rate_and_eta_of_a_resumed_run(caplog):
     caplog.set_level("INFO")
     # resumed at t = 18 s (step 150000); 20 s of wall time later 2000 steps took it to t = 19 s
-    Progress(stream=open("/dev/null", "w"))(_sim(152000, 19.0, 150000, 18.0, 20.0), force=True)
+    Progress(stream=io.StringIO())(_sim(152000, 19.0, 150000, 18.0, 20.0), force=True)
     rate, eta = _numbers(caplog)
     assert abs(rate - 100.0) < 1.0          # 2000 steps in 20 s, not 152000 in 20 s
     assert abs(eta - 180.0) < 2.0           # 9 s of simulated time left at 1 s per 20 s
@@ -30,7 +31,7 @@ def test_rate_and_eta_of_a_resumed_run(caplog):
 
 def test_rate_and_eta_of_a_fresh_run(caplog):
     caplog.set_level("INFO")
-    Progress(stream=open("/dev/null", "w"))(_sim(1000, 7.0, 0, 0.0, 10.0), force=True)
+    Progress(stream=io.StringIO())(_sim(1000, 7.0, 0, 0.0, 10.0), force=True)
     rate, eta = _numbers(caplog)
     assert abs(rate - 100.0) < 1.0
     assert abs(eta - 30.0) < 0.5            # a quarter done in 10 s
