@@ -330,10 +330,10 @@ def _check_geometry(doc: dict) -> dict:
     if water["x_min"] >= water["x_max"]:
         problems.append(f"water.x_min = {water['x_min']!r}: must be < water.x_max = {water['x_max']!r}")
     relax = num.get("relaxation_time", 0.0)
-    left = doc["wavemaker"]["x"] if "wavemaker" in doc else 0.0
+    start, left = ("the paddle", doc["wavemaker"]["x"]) if "wavemaker" in doc else ("wall", 0.0)
     if relax > 0 and (water["x_min"] > left + 1e-9 or water["x_max"] < length - 1e-9):
         problems.append(f"numerics.relaxation_time = {relax!r}: the water (x {water['x_min']:.4g} to "
-                        f"{water['x_max']:.4g} m) does not reach from {'the paddle' if 'wavemaker' in doc else 'wall'} "
+                        f"{water['x_max']:.4g} m) does not reach from {start} "
                         f"to wall ({left:.4g} to {length:.4g} m), so it would collapse while it settles; "
                         f"the relaxation is for water at rest across the tank (leave it out or set 0)")
     for key, size in (("tank.length", length), ("tank.height", height), ("water.depth", water["depth"])):

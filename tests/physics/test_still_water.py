@@ -8,19 +8,21 @@ from sphtank import simulation
 RHO0, G, DEPTH = 1000.0, 9.81, 0.6
 
 
-@pytest.fixture(scope="module")
-def still_water(tmp_path_factory):
+def _run_still_water(out, numerics, duration, snapshot_times):
+    """The still-water case with these numerics: (scene, run.nc, fields.nc), the files as datasets."""
     from sphtank import config
     from conftest import CASES
 
-    scene = config.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.02}, "run": {"duration": 5.0},
-                                                     "output": {"snapshot_times": [0.0, 5.0]}})
-    out = tmp_path_factory.mktemp("still_water")
-    sim = simulation.from_scene(scene, out)
-    sim.run()
-    run = xr.open_dataset(out / "run.nc", engine="netcdf4")
-    fields = xr.open_dataset(out / "fields.nc", engine="netcdf4")
-    return scene, run, fields
+    scene = config.load(CASES / "still_water.yaml", {"numerics": numerics, "run": {"duration": duration},
+                                                     "output": {"snapshot_times": snapshot_times}})
+    simulation.from_scene(scene, out).run()
+    return (scene, xr.open_dataset(out / "run.nc", engine="netcdf4"),
+            xr.open_dataset(out / "fields.nc", engine="netcdf4"))
+
+
+@pytest.fixture(scope="module")
+def still_water(tmp_path_factory):
+    return _run_still_water(tmp_path_factory.mktemp("still_water"), {"dx": 0.02}, 5.0, [0.0, 5.0])
 
 
 def _mean_last_second(run, probe):
@@ -110,25 +112,13 @@ def test_wider_kernels_get_the_wall_layers_their_support_needs(h_over_dx, layers
     assert np.isclose(walls["y"].min(), -(layers - 0.5) * 0.04)
 
 
-def _run_still_water(out, numerics, duration, snapshot_times):
-    """The still-water case with these numerics: (run.nc, fields.nc) as datasets."""
-    from sphtank import config
-    from conftest import CASES
-
-    scene = config.load(CASES / "still_water.yaml", {"numerics": numerics, "run": {"duration": duration},
-                                                     "output": {"snapshot_times": snapshot_times}})
-    simulation.from_scene(scene, out).run()
-    return (xr.open_dataset(out / "run.nc", engine="netcdf4"),
-            xr.open_dataset(out / "fields.nc", engine="netcdf4"))
-
-
 @pytest.mark.parametrize("h_over_dx", [2.0, 2.5])
 def test_still_water_holds_with_a_wide_kernel(tmp_path, h_over_dx):
     # With two wall layers at h = 2 dx the bed lacked a third of its density sum and the
     # water sank through it at 0.16 s; with the layers its support needs it holds
     # (measured over 2 s at dx = 0.04: p at 0.1 and 0.3 m +0.3 and +0.7 % at h = 2 dx,
     # peak speed after 1 s 0.5 % (2 dx) and 1.3 % (2.5 dx) of sqrt(g d))
-    run, fields = _run_still_water(tmp_path, {"dx": 0.04, "h_over_dx": h_over_dx}, 2.0, [2.0])
+    _, run, fields = _run_still_water(tmp_path, {"dx": 0.04, "h_over_dx": h_over_dx}, 2.0, [2.0])
     assert float(fields.y.where(fields.kind == 0).min()) > -0.02
     for probe, y in (("p_0.1", 0.1), ("p_0.3", 0.3)):
         assert abs(_mean_last_second(run, probe) / (RHO0 * G * (DEPTH - y)) - 1.0) < 0.02
@@ -141,7 +131,7 @@ def test_relaxation_before_t0_settles_the_bottom_row_and_calms_still_water(tmp_p
     # the bottom row slide into the bed's hollows before t = 0.  Measured over 5 s at
     # dx = 0.02: peak speed after 1 s 0.027 m/s = 1.1 % of sqrt(g d) (2.2 % without), p at
     # 0.1 and 0.3 m +0.7 and +1.0 % over the last second.
-    run, fields = _run_still_water(tmp_path, {"dx": 0.02, "relaxation_time": 4.0}, 3.0, [0.0])
+    _, run, fields = _run_still_water(tmp_path, {"dx": 0.02, "relaxation_time": 4.0}, 3.0, [0.0])
     assert float(run.time[0]) == 0.0 and float(run.max_speed.isel(time=0)) == 0.0
     # the bottom row sits in the hollows: x phase against the bed columns near 1/2
     fluid = fields.kind.values == 0
