@@ -41,6 +41,14 @@ calibrated_cases:
 # window uses its last period instead (and says so in the table)
 fixed_box:
   window: [8.0, 20.0]
+  # K_R at the seaward face: incident and reflected waves with the linear wavenumber fitted to
+  # the gauges F1-F8 (1.4-2.1 m) with a fixed amplitude decay, Mei & Black through the same fit
+  face_gauges: [F1, F2, F3, F4, F5, F6, F7, F8]
+  face_decay_per_m:    # ASSUMPTION, measured here: the empty tank's H1 decay with the case's
+                       # numerics (delta-SPH 0.1), T = 1 s (README, "the reflection gap")
+    quick: 0.043       # dx = 0.02 (4.3 %/m measured)
+    paper: 0.045       # dx = 0.01
+    smoke: 0.045       # dx = 0.04 (not measured; a plumbing profile)
 
 # validation case 2 (peng2013): steady periods of the RMSE table and the spectra (s)
 case2:

@@ -54,4 +54,14 @@ gauges:
   - {name: U1, x: 1.000}   # upstream pair a quarter wavelength apart (Goda & Suzuki)
   - {name: U2, x: 1.385}
   - {name: U3, x: 1.700}   # third gauge for Mansard & Funke
+  # eight gauges 0.1 m apart close in front of the seaward face (2.2 m), for K_R at the face
+  # with little decay between gauges and face (config.yaml fixed_box.face_gauges)
+  - {name: F1, x: 1.400}
+  - {name: F2, x: 1.500}
+  - {name: F3, x: 1.600}
+  - {name: F4, x: 1.700}
+  - {name: F5, x: 1.800}
+  - {name: F6, x: 1.900}
+  - {name: F7, x: 2.000}
+  - {name: F8, x: 2.100}
   - {name: T1, x: 3.000}   # transmitted, 0.17 m behind the back face

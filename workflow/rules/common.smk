@@ -108,3 +108,14 @@ def benchmark_runs(profile):
     runs = _accuracy.plan(spec["dx"], spec.get("vary_at", []), spec.get("short_dx"),
                           tuple(spec.get("metrics", _accuracy.METRICS)))
     return {r["name"]: r for r in runs}
+
+
+def fixed_box_face_decay(w):
+    """config fixed_box.face_decay_per_m for the profile (1/m): one number, or one per profile."""
+    value = config["fixed_box"].get("face_decay_per_m", 0.0)
+    if isinstance(value, dict):
+        if w.profile not in value:
+            raise ValueError(f"config fixed_box.face_decay_per_m has no entry for profile {w.profile!r} "
+                             f"(it has {', '.join(value) or 'none'}): add one, e.g. {w.profile}: 0.045")
+        value = value[w.profile]
+    return float(value)

@@ -9,6 +9,8 @@ rule table_fixed_box_pressure:
         md="results/{profile}/tables/fixed_box_pressure.md",
     params:
         window=config["fixed_box"]["window"],
+        face_gauges=config["fixed_box"].get("face_gauges", []),
+        face_decay=fixed_box_face_decay,
     log:
         "results/{profile}/logs/table_fixed_box_pressure.log",
     script:

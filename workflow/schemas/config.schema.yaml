@@ -52,6 +52,18 @@ properties:
     required: [window]
     properties:
       window: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "steady window, s"}
+      face_gauges:
+        type: array
+        minItems: 3
+        items: {type: string}
+        description: gauges of the case close in front of the seaward face, for K_R at the face
+      face_decay_per_m:
+        description: >-
+          amplitude decay (1/m) of the SPH waves assumed in the face fit: one number, or one per
+          profile (a profile without its own entry is an error)
+        oneOf:
+          - {type: number, minimum: 0, maximum: 0.5}
+          - {type: object, additionalProperties: {type: number, minimum: 0, maximum: 0.5}}
   benchmark:
     type: object
     description: per profile, the runs of the run-time-against-error benchmark (sphtank.accuracy)

@@ -9,4 +9,5 @@ from sphtank.study.tables import fixed_box_pressure
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
 with xr.open_dataset(snakemake.input.run, engine="netcdf4") as run:
     fixed_box_pressure(run, config.load(snakemake.input.case), tuple(snakemake.params.window),
-                       snakemake.output.csv, snakemake.output.md)
+                       snakemake.output.csv, snakemake.output.md,
+                       face_gauges=tuple(snakemake.params.face_gauges), face_decay=snakemake.params.face_decay)

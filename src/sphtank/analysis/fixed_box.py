@@ -14,14 +14,24 @@ import pandas as pd
 from ..scene import represented_bounds
 from ..theory import mei_black
 from .harmonics import harmonic
-from .reflection import decaying_separation, goda_suzuki, mansard_funke
+from .reflection import _first_harmonics, goda_suzuki, mansard_funke, separate_decaying
 
 
-def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_modes=80):
+def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_modes=80,
+            face_gauges=(), face_decay=0.0):
     """A table (one row per probe) and a dict of wave coefficients.
 
     run: the case's run.nc dataset; scene: its Scene (one fixed body, the box); window:
     (t0, t1) in s, steady periods.  Dynamic pressure = p - rho0 g (d - y) at each probe.
+
+    face_gauges: names of three or more gauges close in front of the seaward face
+    (fixed_box.yaml: F1-F8, 1.4-2.1 m); face_decay: the amplitude decay (1/m) the SPH waves
+    are assumed to have there.  K_R at the face is then fitted to their first harmonics
+    with the linear wavenumber and that decay (analysis.reflection.separate_decaying), and
+    again with no decay, and Mei & Black's surface at the same gauges goes through the same
+    fit for the theory's value (its evanescent modes bias the fit as they bias the SPH
+    field).  The SPH waves lose amplitude as they travel, so two gauges 0.8-1.2 m off the
+    face (U1-U2) report less than the face reflects; README, "the reflection gap".
     """
     wm, body = scene.wavemaker, scene.bodies[0]
     T, depth = wm.wave_period, scene.water.depth
@@ -34,11 +44,11 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
     three = mansard_funke(t, etas, xs, T, depth, window=window) if len(upstream) >= 3 else None
     # the outline the particles represent (at dx = 0.02 the 0.63 x 0.15 box is 0.64 x 0.16)
     x0, x1, y0, y1 = represented_bounds(scene, 0)
-    decayed = decaying_separation(t, etas, xs, T, depth, x0, window=window) if len(upstream) >= 3 else None
     a_i = two.incident_amplitude
     trans = harmonic(t, run.elevation.sel(gauge=downstream).values, T, window=window)
     theory = mei_black.solve(depth, x1 - x0, T, draft=depth - y0, n_modes=n_modes, rho=rho, g=g,
                              amplitude=a_i)
+    face = _face_reflection(run, theory, t, window, face_gauges, face_decay, two.wavenumber, x0, x1, T)
     omega = 2.0 * np.pi / T
     k = two.wavenumber
     t_ref = (k * 0.5 * (x0 + x1) + two.incident_phase) / omega  # incident crest at the (represented) box centre
@@ -63,13 +73,29 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
         "t_ref_s": t_ref, "amplitude_m": a_i,
         "incident_height_m": 2 * a_i, "K_R_sph_two_point": two.reflection_coefficient,
         "K_R_sph_three_gauge": three.reflection_coefficient if three else np.nan,
-        "K_R_sph_at_face": decayed.reflection_coefficient if decayed else np.nan,
-        "decay_per_m": decayed.decay if decayed else np.nan,
+        **face,
         "K_T_sph": trans.amplitude[0] / a_i, "K_R_theory": theory.K_R, "K_T_theory": theory.K_T,
         "spacing_warning": two.warning, "window_s": tuple(window),
         "represented_width_m": x1 - x0, "represented_draft_m": depth - y0,
     }
     return pd.DataFrame(rows), waves
+
+
+def _face_reflection(run, theory, t, window, names, decay, k, x0, x1, period):
+    """K_R at the seaward face x0 from the gauges names (see compare); NaN without them."""
+    out = {"K_R_sph_at_face": np.nan, "K_R_sph_at_face_no_decay": np.nan, "K_R_theory_at_face": np.nan,
+           "face_decay_per_m": float(decay), "face_gauges_m": (np.nan, np.nan)}
+    names = [n for n in names if n in set(map(str, run.gauge.values))]
+    if len(names) < 3:
+        return out
+    xs = np.array([float(run.gauge_x.sel(gauge=n)) for n in names])
+    _, z = _first_harmonics(t, [run.elevation.sel(gauge=n).values for n in names], period, window, 2)
+    z_theory = theory.free_surface(xs - 0.5 * (x0 + x1))
+    out.update({"K_R_sph_at_face": separate_decaying(z, xs, k, decay, x0).reflection_coefficient,
+                "K_R_sph_at_face_no_decay": separate_decaying(z, xs, k, 0.0, x0).reflection_coefficient,
+                "K_R_theory_at_face": separate_decaying(z_theory, xs, k, 0.0, x0).reflection_coefficient,
+                "face_gauges_m": (float(xs.min()), float(xs.max()))})
+    return out
 
 
 def clip_window(window, t_end, period):

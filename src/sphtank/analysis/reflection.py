@@ -30,6 +30,7 @@ __all__ = [
     "spacing_warning",
     "goda_suzuki",
     "mansard_funke",
+    "separate_decaying",
     "energy_fluxes",
     "decaying_separation",
     "DecayingSeparation",
@@ -260,28 +261,51 @@ def decaying_separation(t, etas, xs, period, depth, x_ref, window=None, decay=No
     k = float(wavenumber(period, depth, g))
     _, z = _first_harmonics(t, [np.asarray(e, dtype=float) for e in etas], period, window, n_harmonics)
 
-    def solve(delta):
-        m = np.column_stack([np.exp((1j * k - delta) * xs), np.exp((-1j * k + delta) * xs)])
-        sol = np.linalg.lstsq(m, z, rcond=None)[0]
-        return sol, float(np.sqrt(np.mean(np.abs(m @ sol - z) ** 2)))
+    def misfit(delta):
+        return _fit_decaying(z, xs, k, delta)[1]
 
     if decay is None:
         a, b = 0.0, float(max_decay)
         ratio = (np.sqrt(5.0) - 1.0) / 2.0
         c, d = b - ratio * (b - a), a + ratio * (b - a)
         for _ in range(60):
-            if solve(c)[1] < solve(d)[1]:
+            if misfit(c) < misfit(d):
                 b, d = d, c
                 c = b - ratio * (b - a)
             else:
                 a, c = c, d
                 d = a + ratio * (b - a)
         decay = 0.5 * (a + b)
-    sol, res = solve(float(decay))
+    return separate_decaying(z, xs, k, float(decay), x_ref)
+
+
+def _fit_decaying(z, xs, k, delta):
+    """Least-squares I, R of Z_j = I exp((i k - delta) x_j) + R exp((-i k + delta) x_j) and
+    the rms misfit (unit of Z)."""
+    m = np.column_stack([np.exp((1j * k - delta) * xs), np.exp((-1j * k + delta) * xs)])
+    sol = np.linalg.lstsq(m, z, rcond=None)[0]
+    return sol, float(np.sqrt(np.mean(np.abs(m @ sol - z) ** 2)))
+
+
+def separate_decaying(z, xs, k, decay, x_ref) -> DecayingSeparation:
+    """The separation of decaying_separation() from given complex first-harmonic amplitudes.
+
+    z: Z_j = A_j + i B_j at the gauges xs (m), in the convention of this module (so also
+    a linear theory's complex elevation for exp(-i sigma t)); k: wavenumber (1/m); decay:
+    delta (1/m), given; x_ref: where I and R are referred to (m).  Putting an analytical
+    surface through the same gauges and fit gives the value an SPH field measured this way
+    should be compared with (the evanescent modes near a body bias both alike).
+    """
+    z = np.asarray(z, dtype=complex).ravel()
+    xs = np.asarray(xs, dtype=float).ravel()
+    if xs.size < 3 or z.size != xs.size:
+        raise ValueError(f"separate_decaying needs three or more gauges and one amplitude each "
+                         f"(got {xs.size} positions, {z.size} amplitudes)")
+    sol, res = _fit_decaying(z, xs, k, decay)
     a_i = abs(sol[0]) * np.exp(-decay * x_ref)
     a_r = abs(sol[1]) * np.exp(decay * x_ref)
     return DecayingSeparation(float(decay), float(x_ref), float(a_i), float(a_r), float(a_r / a_i), res,
-                              solve(0.0)[1])
+                              _fit_decaying(z, xs, k, 0.0)[1])
 
 
 @dataclass(frozen=True)

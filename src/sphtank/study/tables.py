@@ -1,6 +1,7 @@
 """The study's tables, as CSV and Markdown, each stating where its numbers came from."""
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 
 from ..analysis.fixed_box import clip_window, compare
@@ -8,17 +9,22 @@ from ..output import provenance_comment, provenance_details, write_text
 from .style import source_line
 
 
-def fixed_box_pressure(run, scene, window, csv_path, md_path):
+def fixed_box_pressure(run, scene, window, csv_path, md_path, face_gauges=(), face_decay=0.0):
     """Validation case 1: first-harmonic dynamic pressure at the Table 1 probes, SPH
-    against Mei & Black, then the reflection and transmission coefficients."""
+    against Mei & Black, then the reflection and transmission coefficients (face_gauges,
+    face_decay: see analysis.fixed_box.compare)."""
     window = clip_window(window, float(run.time[-1]), scene.wavemaker.wave_period)
-    table, waves = compare(run, scene, window)
+    table, waves = compare(run, scene, window, face_gauges=face_gauges, face_decay=face_decay)
     table = table.assign(error_pct=100.0 * (table.ratio - 1.0))
+    lo, hi = waves["face_gauges_m"]
+    span = f"{len(face_gauges)} gauges {lo:.2f}-{hi:.2f} m" if np.isfinite(lo) else "no face gauges in this run"
     waves_rows = pd.DataFrame([
         {"quantity": "K_R (two-point U1-U2)", "sph": waves["K_R_sph_two_point"], "theory": waves["K_R_theory"]},
         {"quantity": "K_R (three-gauge U1-U3)", "sph": waves["K_R_sph_three_gauge"], "theory": waves["K_R_theory"]},
-        {"quantity": f"K_R at the seaward face (U1-U3, fitted decay {100 * waves['decay_per_m']:.1f} %/m)",
-         "sph": waves["K_R_sph_at_face"], "theory": waves["K_R_theory"]},
+        {"quantity": f"K_R at the seaward face ({span}, no decay)",
+         "sph": waves["K_R_sph_at_face_no_decay"], "theory": waves["K_R_theory_at_face"]},
+        {"quantity": f"K_R at the seaward face ({span}, decay {100 * waves['face_decay_per_m']:.1f} %/m)",
+         "sph": waves["K_R_sph_at_face"], "theory": waves["K_R_theory_at_face"]},
         {"quantity": "K_T (T1 / incident)", "sph": waves["K_T_sph"], "theory": waves["K_T_theory"]},
     ])
     waves_rows["difference"] = waves_rows.sph - waves_rows.theory
@@ -34,9 +40,13 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path):
           "solution (theory/mei_black.py, 80 modes) for the incident wave the SPH tank delivers. "
           "Probes 1 and 9 sit at the still water level and dry in troughs (dry fraction column): "
           "their first harmonic is not comparable with linear theory. U1-U3 sit 0.5-1.2 m upstream "
-          "of the box, and the SPH waves lose amplitude as they travel (artificial viscosity): the "
-          "'at the seaward face' row fits that decay to the three gauges together with the incident "
-          "and reflected waves (analysis.reflection.decaying_separation) and refers K_R to the face.\n\n"
+          "of the box, and the SPH waves lose amplitude as they travel, so the reflection they "
+          "separate is smaller than the face's. The 'at the seaward face' rows fit incident and "
+          "reflected waves with the linear wavenumber to the gauges close in front of the face "
+          "(analysis.reflection.separate_decaying), with no decay and with the empty tank's decay "
+          "(config fixed_box.face_decay_per_m, an assumption measured here), and refer K_R to the "
+          "face; their theory column is Mei & Black's surface at the same gauges put through the "
+          "same fit, so that the evanescent modes near the box bias both alike.\n\n"
           + table.round(3).to_markdown(index=False) + "\n\n" + waves_rows.round(3).to_markdown(index=False) + "\n")
     md += provenance_details(provenance_comment(run.attrs, prefix="").splitlines(), code=True)
     write_text(md, md_path)
