@@ -111,6 +111,22 @@ gauges:
   x: 1.385
 - name: U3
   x: 1.7
+- name: F1
+  x: 1.4
+- name: F2
+  x: 1.5
+- name: F3
+  x: 1.6
+- name: F4
+  x: 1.7
+- name: F5
+  x: 1.8
+- name: F6
+  x: 1.9
+- name: F7
+  x: 2.0
+- name: F8
+  x: 2.1
 - name: T1
   x: 3.0
 fluid:
