@@ -13,6 +13,7 @@ quantity, after every writer has written what it has (status attribute "failed")
 """
 from __future__ import annotations
 
+import datetime as _dt
 import logging
 import math
 import sys
@@ -229,7 +230,7 @@ class TimeSeriesWriter:
 
     def finalize(self, sim, status: str):
         ds = self.dataset()
-        ds.attrs.update(output.provenance(self.model.scene))
+        ds.attrs.update(_provenance(sim))
         ds.attrs.update(sim.run_attrs(status))
         output.write_netcdf(ds, self.path)
 
@@ -280,10 +281,19 @@ class SnapshotWriter:
 
     def finalize(self, sim, status: str):
         ds = self.dataset()
-        ds.attrs.update(output.provenance(self.model.scene))
+        ds.attrs.update(_provenance(sim))
         ds.attrs.update(sim.run_attrs(status))
         enc = {k: dict(output.ENCODING_FLOAT32) for k in self.fields}
         output.write_netcdf(ds, self.path, encoding=enc)
+
+
+def _provenance(sim) -> dict:
+    """The run's provenance as it started (output.provenance), with the time of this write."""
+    if sim.provenance is None:  # a writer finalised outside run()
+        return output.provenance(sim.model.scene)
+    prov = dict(sim.provenance)
+    prov["created"] = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+    return prov
 
 
 class Progress:
@@ -336,6 +346,7 @@ class Simulation:
         self.wall_time = 0.0
         self.resumed_wall_time = 0.0  # wall time of the runs before a resume, s
         self.status = "not started"
+        self.provenance = None  # output.provenance() as the run (or resume) starts
         sc = model.scene
         self._guard_args = (sc.fluid.reference_density, sc.numerics.density_bound,
                             model.bounds[0], model.bounds[1], model.bounds[2],
@@ -422,6 +433,9 @@ class Simulation:
         m = self.model
         prog = progress if isinstance(progress, Progress) else (Progress(m.scene.output.progress_every)
                                                                  if progress else None)
+        # the code that runs is the code at the start: a checkout edited while a case runs
+        # must not mark its result dirty (or clean)
+        self.provenance = output.provenance(m.scene)
         self.wall_start = self.run_start_wall = _time.perf_counter()
         self.run_start_step = m.steps
         self.run_start_time = m.time

@@ -143,3 +143,23 @@ def test_neighbour_lists_hold_exactly_the_pairs_within_the_reach(load_case, star
         assert m.near_boundary[i] == (p.kind[i] == FLUID and np.any(kinds != FLUID))
         padded = min(-(-cnt // LIST_PAD) * LIST_PAD, m.nbr.shape[1])
         assert np.all(m.nbr[i, cnt:padded] == i)
+
+
+def test_a_run_records_the_commit_it_started_from(load_case, tmp_path, monkeypatch):
+    """An edit of the checkout while a case runs does not change what ran: run.nc names
+    the commit (and cleanliness) of the start, not of the last write."""
+    from sphtank import output
+
+    calls = []
+
+    def commit():
+        calls.append(1)
+        return ("start0000a", False) if len(calls) == 1 else ("edited000b", True)
+
+    monkeypatch.setattr(output, "git_commit", commit)
+    scene = _scene(load_case, run={"duration": 0.02}, output={"every": 0.005, "snapshot_times": [0.01]})
+    simulation.from_scene(scene, tmp_path).run()
+    for name in ("run.nc", "fields.nc"):
+        with xr.open_dataset(tmp_path / name, engine="netcdf4") as ds:
+            assert (ds.attrs["git_commit"], ds.attrs["git_dirty"]) == ("start0000a", 0)
+    assert len(calls) == 1

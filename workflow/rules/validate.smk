@@ -25,6 +25,8 @@ rule fig03_fixed_box_pressure:
         "results/{profile}/figures/fig03_fixed_box_pressure.png",
     params:
         window=config["fixed_box"]["window"],
+        face_gauges=config["fixed_box"].get("face_gauges", []),
+        face_decay=fixed_box_face_decay,
     log:
         "results/{profile}/logs/fig03_fixed_box_pressure.log",
     script:

@@ -8,4 +8,5 @@ from sphtank.study.figures.fig03_fixed_box_pressure import make
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
 with xr.open_dataset(snakemake.input.run, engine="netcdf4") as run:
-    make(run, config.load(snakemake.input.case), tuple(snakemake.params.window), snakemake.output[0])
+    make(run, config.load(snakemake.input.case), tuple(snakemake.params.window), snakemake.output[0],
+         face_gauges=tuple(snakemake.params.face_gauges), face_decay=snakemake.params.face_decay)

@@ -14,7 +14,7 @@ import pandas as pd
 from ..scene import represented_bounds
 from ..theory import mei_black
 from .harmonics import harmonic
-from .reflection import _first_harmonics, goda_suzuki, mansard_funke, separate_decaying
+from .reflection import first_harmonic_amplitudes, goda_suzuki, mansard_funke, separate_decaying
 
 
 def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_modes=80,
@@ -89,7 +89,7 @@ def _face_reflection(run, theory, t, window, names, decay, k, x0, x1, period):
     if len(names) < 3:
         return out
     xs = np.array([float(run.gauge_x.sel(gauge=n)) for n in names])
-    _, z = _first_harmonics(t, [run.elevation.sel(gauge=n).values for n in names], period, window, 2)
+    z = first_harmonic_amplitudes(t, [run.elevation.sel(gauge=n).values for n in names], period, window)
     z_theory = theory.free_surface(xs - 0.5 * (x0 + x1))
     out.update({"K_R_sph_at_face": separate_decaying(z, xs, k, decay, x0).reflection_coefficient,
                 "K_R_sph_at_face_no_decay": separate_decaying(z, xs, k, 0.0, x0).reflection_coefficient,

@@ -31,6 +31,7 @@ __all__ = [
     "goda_suzuki",
     "mansard_funke",
     "separate_decaying",
+    "first_harmonic_amplitudes",
     "energy_fluxes",
     "decaying_separation",
     "DecayingSeparation",
@@ -118,6 +119,11 @@ def _first_harmonics(t, etas, period, window, n_harmonics):
     fits = tuple(harmonic(t, eta, period, window=window, n_harmonics=n_harmonics) for eta in etas)
     z = np.array([f.cos_coef[0] + 1j * f.sin_coef[0] for f in fits])
     return fits, z
+
+
+def first_harmonic_amplitudes(t, etas, period, window=None, n_harmonics=2) -> np.ndarray:
+    """Z_j = A_j + i B_j of each series (the module's convention; see separate_decaying)."""
+    return _first_harmonics(t, [np.asarray(e, dtype=float) for e in etas], period, window, n_harmonics)[1]
 
 
 def _result(method, period, depth, k, incident, reflected, spacing, warning, residual, cond, fits):

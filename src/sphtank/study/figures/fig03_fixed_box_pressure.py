@@ -6,15 +6,17 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 
 from ...analysis.fixed_box import clip_window, compare, theory_series  # noqa: E402
 from ...analysis.harmonics import harmonic  # noqa: E402
 from ..style import footer, source_line  # noqa: E402
 
 
-def make(run, scene, window, path):
+def make(run, scene, window, path, face_gauges=(), face_decay=0.0):
+    """face_gauges, face_decay: K_R at the seaward face in the title (analysis.fixed_box.compare)."""
     window = clip_window(window, float(run.time[-1]), scene.wavemaker.wave_period)
-    table, waves = compare(run, scene, window)
+    table, waves = compare(run, scene, window, face_gauges=face_gauges, face_decay=face_decay)
     t = run.time.values
     sel = (t >= window[0]) & (t <= window[1])
     fig, axes = plt.subplots(3, 3, figsize=(11, 7.5), sharex=True)
@@ -42,8 +44,12 @@ def make(run, scene, window, path):
     for ax in axes[:, 0]:
         ax.set_ylabel("dynamic pressure (Pa)")
     axes[0, 0].legend(fontsize=8)
-    fig.suptitle(f"Fixed box: K_R {waves['K_R_sph_two_point']:.3f} (theory {waves['K_R_theory']:.3f}), "
-                 f"K_T {waves['K_T_sph']:.3f} (theory {waves['K_T_theory']:.3f}), "
+    at_face = ""
+    if np.isfinite(waves["K_R_sph_at_face"]):
+        at_face = (f", at the seaward face {waves['K_R_sph_at_face']:.3f} (decay "
+                   f"{100 * waves['face_decay_per_m']:.1f} %/m; theory {waves['K_R_theory_at_face']:.3f} by the same fit)")
+    fig.suptitle(f"Fixed box: K_R U1-U2 {waves['K_R_sph_two_point']:.3f} (theory {waves['K_R_theory']:.3f}){at_face}; "
+                 f"K_T {waves['K_T_sph']:.3f} (theory {waves['K_T_theory']:.3f}); "
                  f"incident H {waves['incident_height_m'] * 100:.2f} cm", fontsize=10)
     footer(fig, source_line(run, f"window {window[0]:g}-{window[1]:g} s; paper: Ren et al., Fig. 3"))
     fig.tight_layout(rect=(0, 0.02, 1, 0.97))
