@@ -44,15 +44,16 @@ def make(run, scene, window, path, face_gauges=(), face_decay=0.0):
     for ax in axes[:, 0]:
         ax.set_ylabel("dynamic pressure (Pa)")
     axes[0, 0].legend(fontsize=8)
-    at_face = ""
+    title = (f"Fixed box: K_R U1-U2 {waves['K_R_sph_two_point']:.3f} (theory {waves['K_R_theory']:.3f}); "
+             f"K_T {waves['K_T_sph']:.3f} (theory {waves['K_T_theory']:.3f}); "
+             f"incident H {waves['incident_height_m'] * 100:.2f} cm")
     if np.isfinite(waves["K_R_sph_at_face"]):
-        at_face = (f", at the seaward face {waves['K_R_sph_at_face']:.3f} (decay "
-                   f"{100 * waves['face_decay_per_m']:.1f} %/m; theory {waves['K_R_theory_at_face']:.3f} by the same fit)")
-    fig.suptitle(f"Fixed box: K_R U1-U2 {waves['K_R_sph_two_point']:.3f} (theory {waves['K_R_theory']:.3f}){at_face}; "
-                 f"K_T {waves['K_T_sph']:.3f} (theory {waves['K_T_theory']:.3f}); "
-                 f"incident H {waves['incident_height_m'] * 100:.2f} cm", fontsize=10)
+        title += (f"\nK_R at the seaward face {waves['K_R_sph_at_face']:.3f} (face gauges, decay "
+                  f"{100 * waves['face_decay_per_m']:.1f} %/m) against {waves['K_R_theory_at_face']:.3f} "
+                  "(Mei & Black through the same fit)")
+    fig.suptitle(title, fontsize=10)
     footer(fig, source_line(run, f"window {window[0]:g}-{window[1]:g} s; paper: Ren et al., Fig. 3"))
-    fig.tight_layout(rect=(0, 0.02, 1, 0.97))
+    fig.tight_layout(rect=(0, 0.02, 1, 0.95))
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return table, waves
