@@ -47,7 +47,7 @@ fixed_box:
   face_decay_per_m:    # ASSUMPTION, measured here: the empty tank's H1 decay with the case's
                        # numerics (delta-SPH 0.1), T = 1 s (README, "the reflection gap")
     quick: 0.043       # dx = 0.02 (4.3 %/m measured)
-    paper: 0.045       # dx = 0.01
+    paper: 0.046       # dx = 0.01 (4.6 %/m measured)
     smoke: 0.045       # dx = 0.04 (not measured; a plumbing profile)
 
 # validation case 2 (peng2013): steady periods of the RMSE table and the spectra (s)

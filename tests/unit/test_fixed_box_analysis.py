@@ -1,5 +1,6 @@
 """The case-1 comparison (analysis.fixed_box) on a synthetic record made from the theory
-itself: it must return the theory's amplitudes, zero phase error and K_R, K_T."""
+itself: it must return the theory's amplitudes, zero phase error and K_R, K_T, and the
+fit at the face gauges must refer a (decaying) reflection to the face."""
 import numpy as np
 import xarray as xr
 
