@@ -70,7 +70,7 @@ def test_face_fit_of_the_full_theory_is_the_theory_through_the_same_fit(load_cas
     _, waves = compare(run, scene, window=(2.0, 14.0), face_gauges=FACE, face_decay=0.03)
     assert abs(waves["K_R_sph_at_face_no_decay"] - waves["K_R_theory_at_face"]) < 1e-9
     assert 0.0 < th.K_R - waves["K_R_theory_at_face"] < 0.02
-    assert waves["face_gauges_m"] == (1.4, 2.1)
+    assert waves["face_gauges_m"] == (1.4, 2.1) and waves["face_gauge_count"] == 8
     # a decay assumed where the field has none raises the value referred to the face
     assert waves["K_R_sph_at_face"] > waves["K_R_sph_at_face_no_decay"] + 0.02
 

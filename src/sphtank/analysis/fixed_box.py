@@ -84,7 +84,7 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
 def _face_reflection(run, theory, t, window, names, decay, k, x0, x1, period):
     """K_R at the seaward face x0 from the gauges names (see compare); NaN without them."""
     out = {"K_R_sph_at_face": np.nan, "K_R_sph_at_face_no_decay": np.nan, "K_R_theory_at_face": np.nan,
-           "face_decay_per_m": float(decay), "face_gauges_m": (np.nan, np.nan)}
+           "face_decay_per_m": float(decay), "face_gauges_m": (np.nan, np.nan), "face_gauge_count": 0}
     names = [n for n in names if n in set(map(str, run.gauge.values))]
     if len(names) < 3:
         return out
@@ -94,7 +94,7 @@ def _face_reflection(run, theory, t, window, names, decay, k, x0, x1, period):
     out.update({"K_R_sph_at_face": separate_decaying(z, xs, k, decay, x0).reflection_coefficient,
                 "K_R_sph_at_face_no_decay": separate_decaying(z, xs, k, 0.0, x0).reflection_coefficient,
                 "K_R_theory_at_face": separate_decaying(z_theory, xs, k, 0.0, x0).reflection_coefficient,
-                "face_gauges_m": (float(xs.min()), float(xs.max()))})
+                "face_gauges_m": (float(xs.min()), float(xs.max())), "face_gauge_count": len(names)})
     return out
 
 

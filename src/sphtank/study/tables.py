@@ -17,7 +17,8 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path, face_gauges=(), fa
     table, waves = compare(run, scene, window, face_gauges=face_gauges, face_decay=face_decay)
     table = table.assign(error_pct=100.0 * (table.ratio - 1.0))
     lo, hi = waves["face_gauges_m"]
-    span = f"{len(face_gauges)} gauges {lo:.2f}-{hi:.2f} m" if np.isfinite(lo) else "no face gauges in this run"
+    span = (f"{waves['face_gauge_count']} gauges {lo:.2f}-{hi:.2f} m" if np.isfinite(lo)
+            else "no face gauges in this run")
     waves_rows = pd.DataFrame([
         {"quantity": "K_R (two-point U1-U2)", "sph": waves["K_R_sph_two_point"], "theory": waves["K_R_theory"]},
         {"quantity": "K_R (three-gauge U1-U3)", "sph": waves["K_R_sph_three_gauge"], "theory": waves["K_R_theory"]},
