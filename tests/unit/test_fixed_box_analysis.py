@@ -93,3 +93,16 @@ def test_face_fit_refers_a_decaying_reflection_to_the_face(load_case):
                        face_decay=delta)
     assert abs(waves["K_R_sph_at_face"] - th.K_R) < 1e-6
     assert waves["K_R_sph_at_face_no_decay"] < th.K_R - 0.02  # exp(-2 delta 0.3-0.8 m): 0.93-0.97
+
+
+def test_face_gauges_the_run_lacks_are_an_error(load_case):
+    import pytest
+
+    scene = load_case("fixed_box", numerics={"dx": 0.005})
+    body, d = scene.bodies[0], scene.water.depth
+    th = mei_black.solve(d, body.width, 1.0, draft=0.075, n_modes=40, amplitude=0.018)
+    run = _synthetic_run(scene, th, 0.018)
+    with pytest.raises(ValueError, match=r"\['F9'\] are not gauges of this run.*fixed_box.face_gauges"):
+        compare(run, scene, window=(2.0, 14.0), face_gauges=FACE + ("F9",))
+    with pytest.raises(ValueError, match="three or more"):
+        compare(run, scene, window=(2.0, 14.0), face_gauges=FACE[:2])

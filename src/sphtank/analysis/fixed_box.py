@@ -82,12 +82,18 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
 
 
 def _face_reflection(run, theory, t, window, names, decay, k, x0, x1, period):
-    """K_R at the seaward face x0 from the gauges names (see compare); NaN without them."""
+    """K_R at the seaward face x0 from the gauges names (see compare); NaN when none are asked
+    for, an error when the run lacks one of them."""
     out = {"K_R_sph_at_face": np.nan, "K_R_sph_at_face_no_decay": np.nan, "K_R_theory_at_face": np.nan,
            "face_decay_per_m": float(decay), "face_gauges_m": (np.nan, np.nan), "face_gauge_count": 0}
-    names = [n for n in names if n in set(map(str, run.gauge.values))]
-    if len(names) < 3:
+    if not names:
         return out
+    have = list(map(str, run.gauge.values))
+    missing = [n for n in names if n not in have]
+    if missing or len(names) < 3:
+        raise ValueError(f"face gauges {list(names)}: " + (f"{missing} are not gauges of this run "
+                         f"(it has {', '.join(have)})" if missing else "the face fit needs three or more")
+                         + " (config.yaml fixed_box.face_gauges)")
     xs = np.array([float(run.gauge_x.sel(gauge=n)) for n in names])
     z = first_harmonic_amplitudes(t, [run.elevation.sel(gauge=n).values for n in names], period, window)
     z_theory = theory.free_surface(xs - 0.5 * (x0 + x1))
