@@ -48,6 +48,11 @@ def cpu_name() -> str:
     return platform.processor() or platform.machine()
 
 
+def utc_now() -> str:
+    """The current UTC time, ISO 8601 to the second (the 'created' attribute)."""
+    return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+
+
 def provenance(scene=None) -> dict:
     """Global attributes that say how a result was made."""
     import numba
@@ -64,7 +69,7 @@ def provenance(scene=None) -> dict:
         "numba_threads": int(numba.get_num_threads()),
         "cpu": cpu_name(),
         "host_python": platform.python_version(),
-        "created": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+        "created": utc_now(),
     }
     if scene is not None:
         attrs.update({"case": scene.name, "scene_hash": scene.hash(), "scene_yaml": scene.to_yaml(),

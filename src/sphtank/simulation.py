@@ -13,7 +13,6 @@ quantity, after every writer has written what it has (status attribute "failed")
 """
 from __future__ import annotations
 
-import datetime as _dt
 import logging
 import math
 import sys
@@ -288,12 +287,8 @@ class SnapshotWriter:
 
 
 def _provenance(sim) -> dict:
-    """The run's provenance as it started (output.provenance), with the time of this write."""
-    if sim.provenance is None:  # a writer finalised outside run()
-        return output.provenance(sim.model.scene)
-    prov = dict(sim.provenance)
-    prov["created"] = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
-    return prov
+    """The run's provenance as it started (Simulation.run), with the time of this write."""
+    return {**sim.provenance, "created": output.utc_now()}
 
 
 class Progress:

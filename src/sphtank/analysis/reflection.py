@@ -265,7 +265,7 @@ def decaying_separation(t, etas, xs, period, depth, x_ref, window=None, decay=No
     if xs.size < 3:
         raise ValueError("decaying_separation needs at least three gauges")
     k = float(wavenumber(period, depth, g))
-    _, z = _first_harmonics(t, [np.asarray(e, dtype=float) for e in etas], period, window, n_harmonics)
+    z = first_harmonic_amplitudes(t, etas, period, window, n_harmonics)
 
     def misfit(delta):
         return _fit_decaying(z, xs, k, delta)[1]
