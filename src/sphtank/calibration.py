@@ -97,13 +97,18 @@ def calibrate(scene, x_target, tolerance=0.02, max_runs=4, out_dir=None):
 
 def calibration_scene(base_doc, period, height, x_target, numerics=None, name=None):
     """The empty tank for a wave (T in s, H in m) from a base scene document: a tank long
-    enough for x_target + one wavelength of water + a damping zone of 1.5 L, a duration
-    that holds six steady periods at x_target, and the profile's numerics."""
+    enough for x_target + one wavelength of water + a damping zone of 1.5 L (to the cm,
+    lengthened to a whole number of particle spacings of water behind the paddle), a
+    duration that holds six steady periods at x_target, and the profile's numerics."""
     doc = config.merge(base_doc, {"numerics": numerics or {}})
     depth = doc["water"]["depth"]
     L = float(linear_waves.wavelength(period, depth))
     length = round(max(doc["tank"]["length"], x_target + 2.5 * L), 2)
     paddle_x = doc["wavemaker"]["x"]
+    dx = doc["numerics"]["dx"]
+    cells = (length - paddle_x) / dx
+    if abs(cells - round(cells)) > 1e-6 * cells:  # the water must fill whole cells (config)
+        length = round(paddle_x + math.ceil(cells) * dx, 6)
     t_steady = 2.0 * period * 2 + (x_target - paddle_x) / float(linear_waves.group_speed(period, depth))
     doc = config.merge(doc, {
         "name": name or f"waves_T{period:g}_H{height:g}",

@@ -340,6 +340,21 @@ def _check_geometry(doc: dict) -> dict:
         if size < 4 * dx:
             problems.append(f"{key} = {size!r}: must hold at least 4 particle spacings "
                             f"(>= {4 * dx:.4g} at numerics.dx = {dx!r})")
+    # The water is a lattice of whole cells (scene.lattice).  A span that is not a whole
+    # number of dx puts the last fluid column up to dx/2 too near the wall layer (a 6.47 m
+    # tank at dx = 0.02 put fluid 0.01 m from the end wall's first layer, and a particle went
+    # through the wall at 0.35 s), and a depth that is not stands the water up to dx/2 off
+    # the still water level every gauge and the hydrostatic start refer to.
+    span = water["x_max"] - water["x_min"]
+    for key, size, origin, hint in (
+            ("water.depth", water["depth"], 0.0, "water.depth"),
+            ("water.x_max - water.x_min", span, water["x_min"],
+             "water.x_max (it defaults to tank.length; water.x_min to wavemaker.x)")):
+        cells = size / dx
+        if abs(cells - round(cells)) > 1e-6 * max(1.0, cells):
+            lo, hi = origin + math.floor(cells) * dx, origin + math.ceil(cells) * dx
+            problems.append(f"{key} = {size:.6g} m: {cells:.4g} particle spacings; the water must fill a whole "
+                            f"number of numerics.dx = {dx!r}: set {hint} to {lo:.6g} or {hi:.6g}")
     wm = doc.get("wavemaker")
     if wm is not None:
         if "motion_file" not in wm:
