@@ -14,6 +14,12 @@ profiles:
   # (the smoke profile's 1.2 s hold no steady waves: its fixed-box table and figure test
   #  the plumbing only, with the window below clipped to the last period of the run)
 
+# numba threads of each run job (run_case, calibrate_waves, the benchmark runs), per profile
+# (default 2: one job uses both cores).  The smoke profile's scenes (a few thousand
+# particles) run 4.7 s on two threads and 5.7 s on one (measured), so two one-thread jobs
+# side by side finish its 24 runs sooner.
+run_threads: {paper: 2, quick: 2, smoke: 1}
+
 # engine validation cases (config/cases/<name>.yaml)
 engine_cases: [still_water, dam_break]
 

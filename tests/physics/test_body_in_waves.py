@@ -1,5 +1,7 @@
 """A free box in small regular waves (H/L = 0.02), held by soft horizontal springs through
 its centre of gravity: heave and roll RAO against linear theory (theory/radiation.py)."""
+import math
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -19,9 +21,9 @@ def _box_in_waves(tmp, period):
     L = float(linear_waves.wavelength(period, DEPTH))
     cg = float(linear_waves.group_speed(period, DEPTH))
     steady = 2 * period + (X_BODY - 0.2) / cg + 2 * period  # ramp, travel, two more periods
-    duration = round(steady + 4 * period, 2)
+    duration = round(steady + 3 * period, 2)  # three steady periods
     zone = round(X_BODY + 0.6, 2)
-    length = round(zone + 1.0 * L, 2)
+    length = round(0.2 + math.ceil((zone + 0.75 * L - 0.2) / 0.02) * 0.02, 2)  # a 0.75 L damping zone, whole dx of water
     scene = config.load(CASES / "wave_tank.yaml", {
         "tank": {"length": length}, "numerics": {"dx": 0.02, "density_diffusion": 0.1},
         "wavemaker": {"wave_height": round(0.02 * L, 4), "wave_period": period},
@@ -51,12 +53,15 @@ def _box_in_waves(tmp, period):
     return sph, theory
 
 
-# the issue asks for two periods; 2.0 s (an 8.4 m tank, 17 s simulated, about 3 min) runs
+# the issue asks for two periods; 2.0 s (a 6.9 m tank, 15.6 s simulated, about 2 min) runs
 # with --slow only, to keep the CI suite under 15 minutes
 @pytest.mark.parametrize("period", [1.8, pytest.param(2.0, marks=pytest.mark.slow)])
 def test_heave_and_roll_raos_are_linear_theorys(tmp_path, period):
-    # measured at dx = 0.02: T = 1.8 s: heave 0.958, roll 0.928, sway 0.986 of theory (session 4);
-    # T = 2.0 s: heave 0.969, roll 0.956, sway 0.983 (session 6).  Nearer the
+    # measured at dx = 0.02 (session 11: three steady periods, damping zone 0.75 L; 103 s on
+    # the 2-core VM against 153 s with four periods and 1.0 L): T = 1.8 s: heave 0.982,
+    # roll 0.913, sway 0.950 of theory (session 4, four periods and 1.0 L: 0.958, 0.928,
+    # 0.986); T = 2.0 s: heave 0.980, roll 0.922, sway 0.966 (132 s; session 6 with four
+    # periods and 1.0 L: 0.969, 0.956, 0.983).  Nearer the
     # coupled sway-roll resonance (about 1 s) linear potential theory, without the viscous roll
     # damping of the sharp corners, overestimates roll: at T = 1.4 s heave is 0.885 and roll
     # 0.832 of theory (outside 15 %), so the test periods are 1.8 s and 2.0 s.

@@ -15,13 +15,16 @@ from sphtank.analysis.harmonics import harmonic
 from sphtank.theory import linear_waves
 
 T, H, D = 1.0, 0.046, 0.6
-DURATION = 9.0
+DURATION = 9.0  # s; the piston's tank runs 10 s, three steady periods at 2.95 m (the calibration's gauge)
+# the flap and file-driven tanks are 5 m long, the damping zone of wave_tank.yaml (2.3 m, 1.5 L)
+# from 2.7 m: their gauges at 1 m and 2 m see the same waves as in the 7 m tank for 30 % fewer particles
+SHORT_TANK = {"tank": {"length": 5.0}, "damping": {"x_start": 2.7, "length": 2.3}}
 
 
-def _run(tmp_path_factory, name, **over):
+def _run(tmp_path_factory, name, duration=DURATION, **over):
     from conftest import CASES
 
-    base = {"run": {"duration": DURATION}, "output": {"snapshot_times": [DURATION]}}
+    base = {"run": {"duration": duration}, "output": {"snapshot_times": [duration]}}
     scene = config.load(CASES / "wave_tank.yaml", config.merge(base, over))
     out = tmp_path_factory.mktemp(name)
     simulation.from_scene(scene, out).run()
@@ -31,12 +34,12 @@ def _run(tmp_path_factory, name, **over):
 
 @pytest.fixture(scope="module")
 def piston(tmp_path_factory):
-    return _run(tmp_path_factory, "piston")
+    return _run(tmp_path_factory, "piston", duration=10.0)
 
 
 @pytest.fixture(scope="module")
 def flap(tmp_path_factory):
-    return _run(tmp_path_factory, "flap", wavemaker={"type": "flap", "hinge_height": 0.0})
+    return _run(tmp_path_factory, "flap", wavemaker={"type": "flap", "hinge_height": 0.0}, **SHORT_TANK)
 
 
 @pytest.fixture(scope="module")
@@ -48,13 +51,15 @@ def from_file(tmp_path_factory):
     t = np.arange(0.0, DURATION + 0.5, 0.01)
     path = tmp_path_factory.mktemp("log") / "paddle.txt"
     np.savetxt(path, np.c_[t, [motion.motion(s)[0] for s in t]], header="time_s displacement_m")
-    return _run(tmp_path_factory, "file", wavemaker={"motion_file": str(path), "second_order": False})
+    return _run(tmp_path_factory, "file", wavemaker={"motion_file": str(path), "second_order": False},
+                **SHORT_TANK)
 
 
 def _fit(scene, run, gauge):
     x = float(run.gauge_x.sel(gauge=gauge))
     t0 = 2.0 * T + (x - scene.wavemaker.x) / linear_waves.group_speed(T, D) + 2.0 * T
-    return harmonic(run.time.values, run.elevation.sel(gauge=gauge).values, T, window=(t0, DURATION))
+    return harmonic(run.time.values, run.elevation.sel(gauge=gauge).values, T,
+                    window=(t0, float(run.time[-1])))
 
 
 def _height_at_paddle(scene, run):
@@ -130,18 +135,25 @@ def test_active_absorption_halves_the_waves_left_in_a_closed_tank(tmp_path):
     assert rms["absorbing"] < 0.6 * rms["fixed"]
 
 
-def test_calibrated_empty_tank_meets_height_reflection_and_level(tmp_path):
+def test_calibrated_empty_tank_meets_height_reflection_and_level(tmp_path, piston):
     """The empty tank of case 2 (d = 0.6 m, dx = 0.02, T = 1.0 s, H = 0.046 m), calibrated
-    from Biesel's stroke over 20 s: H at x = 2.95 m within 3 % of the target, the damping
-    zone's reflection coefficient below 0.10 (Goda & Suzuki on the calibration's gauge
-    pair a quarter wavelength apart), and the mean water level within 2 mm of the still
-    level over the last four periods of the 20 s.  (The quick profile's calibration of the
-    same wave, results/quick/calibration/case2.json, converged in two runs: Biesel's
-    stroke gives 0.86 H at 2.95 m, the wave's decay; K_R 0.02.)  About 2 minutes."""
+    over 20 s: H at x = 2.95 m within 3 % of the target, the damping zone's reflection
+    coefficient below 0.10 (Goda & Suzuki on the calibration's gauge pair a quarter
+    wavelength apart), and the mean water level within 2 mm of the still level over the
+    last four periods of the 20 s.  The first stroke is Biesel's rescaled by what the piston
+    fixture (the same tank and paddle with Biesel's stroke, 10 s) reaches at 2.95 m over
+    its three steady periods, as the calibration's second run would be: the 20 s run then
+    usually lands within the 2 % at once (the rescaling loop itself is
+    tests/unit/test_calibration.py).  (The quick profile's calibration of the same wave,
+    results/quick/calibration/case2.json, converged in two runs: Biesel's stroke gives
+    0.86 H at 2.95 m, the wave's decay; K_R 0.02.)  About 2 minutes."""
     from conftest import CASES
     from sphtank.calibration import calibrate
 
-    scene = config.load(CASES / "wave_tank.yaml", {"run": {"duration": 20.0}, "output": {"every": 0.02}})
+    scene0, run0, _ = piston
+    first = linear_waves.piston_stroke(H, T, D) * H / (2.0 * _fit(scene0, run0, "x2.95").amplitude[0])
+    scene = config.load(CASES / "wave_tank.yaml", {"run": {"duration": 20.0}, "output": {"every": 0.02},
+                                                   "wavemaker": {"stroke": float(first)}})
     result = calibrate(scene, 2.95, tolerance=0.02, max_runs=4, out_dir=tmp_path)
     assert result["converged"] and abs(result["height_achieved_m"] / H - 1.0) < 0.03
     assert result["reflection_coefficient"] < 0.10

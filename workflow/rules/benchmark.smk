@@ -13,7 +13,7 @@ rule benchmark_run:
         run=lambda w: benchmark_runs(w.profile)[w.run],
     log:
         "results/{profile}/logs/benchmark_run/{run}.log",
-    threads: 2
+    threads: RUN_THREADS
     script:
         "../scripts/benchmark_run.py"
 
@@ -46,7 +46,7 @@ rule benchmark_stress:
         "results/{profile}/logs/benchmark_stress.log",
     benchmark:
         "results/{profile}/benchmarks/benchmark_stress.tsv"
-    threads: 2
+    threads: RUN_THREADS
     script:
         "../scripts/benchmark_stress.py"
 

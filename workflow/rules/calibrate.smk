@@ -16,7 +16,7 @@ rule calibrate_waves:
         "results/{profile}/logs/calibrate_waves/{wave}.log",
     benchmark:
         "results/{profile}/benchmarks/calibrate_waves/{wave}.tsv"
-    threads: 2
+    threads: RUN_THREADS
     script:
         "../scripts/calibrate_waves.py"
 

@@ -21,6 +21,9 @@ def solver_hash():
 
 SOLVER_HASH = solver_hash()
 
+# numba threads of a run job (config run_threads; rules set `threads: RUN_THREADS`)
+RUN_THREADS = config.get("run_threads", {}).get(PROFILE, 2)
+
 
 # The parameter study's cases, generated from config["study"] (sphtank.study.cases).
 import yaml as _yaml

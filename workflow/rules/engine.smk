@@ -24,6 +24,6 @@ rule run_case:
         "results/{profile}/logs/run_case/{case}.log",
     benchmark:
         "results/{profile}/benchmarks/run_case/{case}.tsv"
-    threads: 2
+    threads: RUN_THREADS
     script:
         "../scripts/run_case.py"

@@ -12,6 +12,10 @@ properties:
     type: object
     description: per profile, nested scene overrides applied to every case
     additionalProperties: {type: object}
+  run_threads:
+    type: object
+    description: numba threads of each run job per profile (default 2)
+    additionalProperties: {type: integer, minimum: 1}
   engine_cases:
     type: array
     items: {type: string}

@@ -1,0 +1,101 @@
+"""The calibration loop (sphtank.calibration.calibrate) with the tank replaced by a wave
+whose height is a known function of the stroke: the rescaling rule, the stop on the
+tolerance, the report of a calibration that does not converge, and calibration.json.
+The physics of a real calibration is tests/physics/test_wave_tank.py."""
+import json
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from sphtank import calibration, config
+from sphtank.theory import linear_waves
+
+T, H, D = 1.0, 0.046, 0.6
+
+
+class _Tank:
+    """Stands in for Model, Simulation and TimeSeriesWriter: a progressive linear wave of
+    height response(stroke) at the writer's gauges, sampled every 0.02 s."""
+
+    def __init__(self, response):
+        self.response, self.strokes = response, []
+
+    def model(self, scene):
+        self.scene = scene
+        self.strokes.append(scene.wavemaker.stroke)
+        return type("M", (), {"steps": 100})()
+
+    def simulation(self, model, stop_time):
+        return type("S", (), {"outputs": {}, "wall_time": 0.0, "run": lambda s: None})()
+
+    def writer(self, model, path, schedule, gauges, probes):
+        tank = self
+
+        class W:
+            def dataset(self):
+                sc = tank.scene
+                t = np.arange(0.0, sc.run.duration + 1e-9, 0.02)
+                k = 2 * np.pi / linear_waves.wavelength(T, D)
+                height = tank.response(sc.wavemaker.stroke)
+                eta = np.stack([0.5 * height * np.cos(k * g.x - 2 * np.pi * t / T) for g in gauges], axis=1)
+                return xr.Dataset({"elevation": (("time", "gauge"), eta)},
+                                  coords={"time": t, "gauge": [g.name for g in gauges]})
+        return W()
+
+
+@pytest.fixture
+def tank(monkeypatch):
+    def install(response):
+        fake = _Tank(response)
+        monkeypatch.setattr(calibration, "Model", fake.model)
+        monkeypatch.setattr(calibration, "Simulation", fake.simulation)
+        monkeypatch.setattr(calibration, "TimeSeriesWriter", fake.writer)
+        return fake
+    return install
+
+
+def _scene(load_case, **wavemaker):
+    over = {"run": {"duration": 14.0}}
+    if wavemaker:
+        over["wavemaker"] = wavemaker
+    return load_case("wave_tank", **over)
+
+
+def test_each_run_rescales_the_stroke_by_target_over_height_until_within_tolerance(load_case, tank, tmp_path):
+    # a tank that loses 14 % of the height and saturates: H = 0.86 H_Biesel(S) (1 - 5 S)
+    biesel = linear_waves.piston_stroke(H, T, D)
+    fake = tank(lambda s: 0.86 * H * (s / biesel) * (1.0 - 5.0 * s))
+    result = calibration.calibrate(_scene(load_case), 2.95, tolerance=0.02, max_runs=4, out_dir=tmp_path)
+    runs = result["runs"]
+    assert fake.strokes[0] == pytest.approx(biesel, rel=1e-12)  # no stroke given: Biesel's
+    for a, b in zip(runs, runs[1:]):
+        assert b["stroke_m"] == pytest.approx(a["stroke_m"] * H / a["height_m"], rel=1e-12)
+    # the measured heights are the wave's to the fit's accuracy (a whole number of periods)
+    for r in runs:
+        assert r["height_m"] == pytest.approx(0.86 * H * (r["stroke_m"] / biesel) * (1 - 5 * r["stroke_m"]), rel=1e-9)
+        assert r["reflection_coefficient"] < 1e-6  # a progressive wave reflects nothing
+    assert all(abs(r["height_m"] / H - 1) > 0.02 for r in runs[:-1])  # it stops at the first within 2 %
+    assert result["converged"] and abs(result["height_achieved_m"] / H - 1) <= 0.02
+    assert 2 <= len(runs) <= 4 and result["stroke_m"] == runs[-1]["stroke_m"]
+    saved = json.loads((tmp_path / "calibration.json").read_text())
+    assert saved["stroke_m"] == result["stroke_m"] and saved["converged"]
+
+
+def test_a_given_stroke_within_tolerance_takes_one_run(load_case, tank, tmp_path):
+    fake = tank(lambda s: H * s / 0.03)
+    result = calibration.calibrate(_scene(load_case, stroke=0.0302), 2.95, out_dir=tmp_path)
+    assert fake.strokes == [0.0302] and len(result["runs"]) == 1 and result["converged"]
+
+
+def test_a_calibration_that_runs_out_of_runs_says_it_did_not_converge(load_case, tank, tmp_path):
+    # a response that halves at every run's stroke change cannot be met in two runs
+    tank(lambda s: 0.5 * H * (s / 0.02) ** 0.1)
+    result = calibration.calibrate(_scene(load_case, stroke=0.02), 2.95, max_runs=2, out_dir=tmp_path)
+    assert len(result["runs"]) == 2 and not result["converged"]
+    assert not json.loads((tmp_path / "calibration.json").read_text())["converged"]
+
+
+def test_a_run_too_short_for_five_steady_periods_is_refused(load_case):
+    with pytest.raises(config.SceneError, match="run.duration = 8.0: too short to calibrate"):
+        calibration.calibrate(load_case("wave_tank", run={"duration": 8.0}), 2.95)
