@@ -18,8 +18,7 @@ import math
 
 import numpy as np
 
-from . import mooring
-from .kernels.body import moving_body_loads, place_body_particles
+from .kernels.body import body_accelerations, line_loads, moving_body_loads, place_body_particles
 from .kernels.rates import BODY
 
 DOF_NAMES = ("sway", "heave", "roll")
@@ -62,6 +61,7 @@ class RigidBodies:
         self.line_l0 = np.array([ml.initial_length for ml in lines], dtype=float)
         self.tension = np.zeros(len(lines))
         self.has_lines = len(lines) > 0
+        self._line_loads = np.zeros((nb, 3))  # (Fx, Fy, M about G) of the lines on each body
         # the stiffest line limits the step: dt <= 0.1 sqrt(M / k) per body
         self.dt_limit = math.inf
         for s in range(nb):
@@ -90,42 +90,22 @@ class RigidBodies:
         self.index = mine[keep]
         self.slot = slots[keep]
 
-    def fairleads(self):
-        """Fairlead positions and velocities, (n_lines, 2) each."""
-        b = self.line_body
-        c, s = np.cos(self.q[b, 2]), np.sin(self.q[b, 2])
-        lx, ly = self.line_local[:, 0], self.line_local[:, 1]
-        rx = c * lx - s * ly
-        ry = s * lx + c * ly
-        pos = np.stack([self.q[b, 0] + rx, self.q[b, 1] + ry], axis=1)
-        vel = np.stack([self.v[b, 0] - self.v[b, 2] * ry, self.v[b, 1] + self.v[b, 2] * rx], axis=1)
-        return pos, vel, np.stack([rx, ry], axis=1)
-
     def line_forces(self):
-        """Tension of each line and the resulting (Fx, Fy, M about G) on each body."""
-        out = np.zeros((self.n, 3))
-        if not self.has_lines:
-            return out
-        pos, vel, r = self.fairleads()
-        length, rate, e = mooring.line_state(pos, self.line_anchor, vel)
-        t = mooring.tension(length, rate, self.line_l0, self.line_t0, self.line_k, self.line_c)
-        self.tension[:] = t
-        fx, fy = t * e[:, 0], t * e[:, 1]
-        np.add.at(out[:, 0], self.line_body, fx)
-        np.add.at(out[:, 1], self.line_body, fy)
-        np.add.at(out[:, 2], self.line_body, r[:, 0] * fy - r[:, 1] * fx)
-        return out
+        """Tension of each line (into self.tension) and the resulting (Fx, Fy, M about G)
+        on each body (kernels.body.line_loads; mooring.tension is the same law over arrays)."""
+        if self.has_lines:
+            line_loads(self.q, self.v, self.line_body, self.line_local, self.line_anchor, self.line_l0,
+                       self.line_t0, self.line_k, self.line_c, self.tension, self._line_loads)
+        return self._line_loads
 
     # ------------------------------------------------------------ dynamics
     def accelerate(self, m):
-        """Accelerations from the current rates of the body particles (6.1-6.3)."""
+        """Accelerations from the current rates of the body particles (6.1-6.3): two
+        kernels and no array made, once per rate evaluation."""
         p = m.p
         moving_body_loads(self.index, self.slot, p.x, p.y, m.ax, m.ay, p.mass, self.q, self.loads)
-        f = self.loads + self.line_forces()
-        self.acc[:, 0] = f[:, 0] / self.mass
-        self.acc[:, 1] = f[:, 1] / self.mass - self.gravity
-        self.acc[:, 2] = f[:, 2] / self.inertia
-        self.acc *= self.free
+        body_accelerations(self.loads, self.line_forces(), self.mass, self.inertia, self.gravity,
+                           self.free, self.acc)
 
     def save(self):
         self.q_o[:] = self.q

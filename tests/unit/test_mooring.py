@@ -100,3 +100,36 @@ def test_a_written_scene_reloads_to_the_same_scene(load_case):
     again = config.from_dict(yaml.safe_load(s.to_yaml()))
     assert again.bodies == s.bodies
     assert s.bodies[0].mass == pytest.approx(42.0) and s.bodies[0].inertia == pytest.approx(0.63875)
+
+
+def test_line_kernel_is_the_array_law_on_moving_bodies():
+    """kernels.body.line_loads (the time loop's) against mooring.line_state and
+    mooring.tension (the same law over arrays) for two rolled, moving bodies with taut,
+    damped and slack lines: tensions and (Fx, Fy, M about G) to round-off."""
+    from sphtank.kernels.body import line_loads
+
+    rng = np.random.default_rng(7)
+    q = np.array([[2.0, 0.45, 0.12], [4.0, 0.50, -0.3]])
+    v = rng.normal(scale=0.2, size=(2, 3))
+    body = np.array([0, 0, 1, 1, 1])
+    local = rng.uniform(-0.3, 0.3, size=(5, 2))
+    anchor = np.c_[q[body, 0] + rng.uniform(-1.0, 1.0, 5), np.zeros(5)]
+    th = q[body, 2]
+    r = np.c_[np.cos(th) * local[:, 0] - np.sin(th) * local[:, 1], np.sin(th) * local[:, 0] + np.cos(th) * local[:, 1]]
+    pos = q[body, :2] + r
+    # stretched by 0.5-3 mm, the last one 0.1 m slack
+    l0 = np.hypot(*(anchor - pos).T) - np.array([0.002, 0.001, 0.003, 0.0005, -0.1])
+    t0, k, c = np.full(5, 40.0), np.full(5, 1e4), np.array([0.0, 50.0, 0.0, 20.0, 10.0])
+    tension, out = np.zeros(5), np.zeros((2, 3))
+    line_loads(q, v, body, local, anchor, l0, t0, k, c, tension, out)
+    # the reference, from the fairleads' rigid motion
+    vel = np.c_[v[body, 0] - v[body, 2] * r[:, 1], v[body, 1] + v[body, 2] * r[:, 0]]
+    length, rate, e = mooring.line_state(pos, anchor, vel)
+    t = mooring.tension(length, rate, l0, t0, k, c)
+    assert t[-1] == 0.0 and np.all(t[:-1] > 0.0)
+    assert np.allclose(tension, t, rtol=1e-13, atol=0.0)
+    ref = np.zeros((2, 3))
+    for n in range(5):
+        f = t[n] * e[n]
+        ref[body[n]] += (f[0], f[1], r[n, 0] * f[1] - r[n, 1] * f[0])
+    assert np.allclose(out, ref, rtol=1e-12, atol=1e-12 * np.abs(ref).max())

@@ -56,3 +56,44 @@ def place_body_particles(index, slot, x_ref, y_ref, q, v, x, y, vx, vy):
         y[i] = q[s, 1] + ry
         vx[i] = v[s, 0] - v[s, 2] * ry
         vy[i] = v[s, 1] + v[s, 2] * rx
+
+
+@njit(cache=True)
+def line_loads(q, v, line_body, line_local, line_anchor, line_l0, line_t0, line_k, line_c, tension, out):
+    """The mooring lines' tensions and loads (method.md Decisions: light linear springs,
+    tension only): for line l on body s, fairlead r_l = R_G + Rot(theta) r_l^body moving at
+    V + Omega x (r_l - R_G), length l and unit vector e from fairlead to anchor,
+    T = max(0, T0 + k (l - l0) + c dl/dt) with the damping only on a taut line; out[s] =
+    (Fx, Fy, M about G) = sum over s's lines of T e and (r_l - R_G) x T e.  tension[l] = T."""
+    out[:, :] = 0.0
+    for n in range(line_body.shape[0]):
+        s = line_body[n]
+        c = math.cos(q[s, 2])
+        sn = math.sin(q[s, 2])
+        rx = c * line_local[n, 0] - sn * line_local[n, 1]
+        ry = sn * line_local[n, 0] + c * line_local[n, 1]
+        dx = line_anchor[n, 0] - (q[s, 0] + rx)
+        dy = line_anchor[n, 1] - (q[s, 1] + ry)
+        length = math.hypot(dx, dy)
+        ex = dx / length
+        ey = dy / length
+        rate = -((v[s, 0] - v[s, 2] * ry) * ex + (v[s, 1] + v[s, 2] * rx) * ey)
+        spring = line_t0[n] + line_k[n] * (length - line_l0[n])
+        t = spring + line_c[n] * rate if spring > 0.0 else 0.0
+        t = max(t, 0.0)
+        tension[n] = t
+        fx = t * ex
+        fy = t * ey
+        out[s, 0] += fx
+        out[s, 1] += fy
+        out[s, 2] += rx * fy - ry * fx
+
+
+@njit(cache=True)
+def body_accelerations(loads, lines, mass, inertia, gravity, free, acc):
+    """dV/dt = (F + F_moor) / M + g, dOmega/dt = (M_G + M_moor) / I_G (6.3), zero for the
+    locked degrees of freedom (free[s, d] = 0)."""
+    for s in range(loads.shape[0]):
+        acc[s, 0] = (loads[s, 0] + lines[s, 0]) / mass[s] * free[s, 0]
+        acc[s, 1] = ((loads[s, 1] + lines[s, 1]) / mass[s] - gravity) * free[s, 1]
+        acc[s, 2] = (loads[s, 2] + lines[s, 2]) / inertia[s] * free[s, 2]
