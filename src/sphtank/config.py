@@ -345,16 +345,29 @@ def _check_geometry(doc: dict) -> dict:
     # tank at dx = 0.02 put fluid 0.01 m from the end wall's first layer, and a particle went
     # through the wall at 0.35 s), and a depth that is not stands the water up to dx/2 off
     # the still water level every gauge and the hydrostatic start refer to.
-    span = water["x_max"] - water["x_min"]
-    for key, size, origin, hint in (
-            ("water.depth", water["depth"], 0.0, "water.depth"),
-            ("water.x_max - water.x_min", span, water["x_min"],
-             "water.x_max (it defaults to tank.length; water.x_min to wavemaker.x)")):
+    def _whole(key, size):
         cells = size / dx
-        if abs(cells - round(cells)) > 1e-6 * max(1.0, cells):
-            lo, hi = origin + math.floor(cells) * dx, origin + math.ceil(cells) * dx
-            problems.append(f"{key} = {size:.6g} m: {cells:.4g} particle spacings; the water must fill a whole "
-                            f"number of numerics.dx = {dx!r}: set {hint} to {lo:.6g} or {hi:.6g}")
+        if abs(cells - round(cells)) <= 1e-6 * max(1.0, cells):
+            return None
+        return cells, math.floor(cells) * dx, math.ceil(cells) * dx
+
+    bad = _whole("water.depth", water["depth"])
+    if bad:
+        problems.append(f"water.depth = {water['depth']!r}: {bad[0]:.4g} particle spacings; the water must "
+                        f"fill a whole number of numerics.dx = {dx!r}: set it to {bad[1]:.6g} or {bad[2]:.6g}")
+    x0, x1 = water["x_min"], water["x_max"]
+    bad = _whole("span", x1 - x0)
+    if bad:
+        # name the keys the user set: x_max defaults to tank.length, x_min to the paddle's x
+        end = "tank.length" if abs(x1 - length) < 1e-12 else "water.x_max"
+        start = ("wavemaker.x" if "wavemaker" in doc and abs(x0 - doc["wavemaker"]["x"]) < 1e-12
+                 else "water.x_min")
+        ends = [x0 + bad[1]] + ([x0 + bad[2]] if end == "tank.length" or x0 + bad[2] <= length + 1e-12 else [])
+        starts = [x for x in (x1 - bad[2], x1 - bad[1]) if x >= 0.0]
+        problems.append(f"water from x = {x0:.6g} ({start}) to {x1:.6g} m ({end}): {bad[0]:.4g} particle "
+                        f"spacings; the water must fill a whole number of numerics.dx = {dx!r}: set {end} to "
+                        + " or ".join(f"{x:.6g}" for x in ends) + f", or {start} to "
+                        + " or ".join(f"{x:.6g}" for x in starts))
     wm = doc.get("wavemaker")
     if wm is not None:
         if "motion_file" not in wm:

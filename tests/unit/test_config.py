@@ -123,12 +123,14 @@ def test_a_wave_within_both_limits_does_not_warn(load_case):
     # a span or depth that is not a whole number of dx (a 6.47 m tank at dx = 0.02 put fluid
     # 0.01 m from the end wall and blew up at 0.35 s)
     ({"tank": {"length": 6.47}, "damping": {"x_start": 4.0, "length": 2.47}}, "wave_tank",
-     r"water.x_max - water.x_min = 6.27 m: 313.5 particle spacings; the water must fill a whole number "
-     r"of numerics.dx = 0.02: set water.x_max \(it defaults to tank.length; water.x_min to wavemaker.x\) "
-     r"to 6.46 or 6.48"),
+     r"water from x = 0.2 \(wavemaker.x\) to 6.47 m \(tank.length\): 313.5 particle spacings; the water "
+     r"must fill a whole number of numerics.dx = 0.02: set tank.length to 6.46 or 6.48, or wavemaker.x to "
+     r"0.19 or 0.21"),
     ({"water": {"depth": 0.61}}, "still_water",
-     r"water.depth = 0.61 m: 30.5 particle spacings; .* set water.depth to 0.6 or 0.62"),
-    ({"water": {"x_max": 0.99}}, "dam_break", r"water.x_max - water.x_min = 0.99 m: 49.5 particle spacings"),
+     r"water.depth = 0.61: 30.5 particle spacings; .* set it to 0.6 or 0.62"),
+    ({"water": {"x_max": 0.99}}, "dam_break",
+     r"water from x = 0 \(water.x_min\) to 0.99 m \(water.x_max\): 49.5 particle spacings; .* set "
+     r"water.x_max to 0.98 or 1, or water.x_min to 0.01$"),
 ])
 def test_more_bad_input_fails_before_compute_naming_the_key(load_case, overrides, case, match):
     # (issue "Robust": non-positive sizes and periods, a body outside the tank or overlapping
