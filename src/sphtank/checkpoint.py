@@ -19,7 +19,7 @@ log = logging.getLogger("sphtank")
 MODEL_ARRAYS = ("cell_of", "cell_start", "cell_fluid", "nbr", "nbr_count", "nbr_moving", "near_boundary",
                 "pressure", "pr", "cs")
 MODEL_SCALARS = ("time", "steps", "sorts", "evaluations", "_moved", "_last_step_move", "last_dt",
-                 "limits")
+                 "stable_dt", "limits")
 WAVEMAKER_STATE = ("deviation", "correction", "t_step", "last_eta_reflected")
 
 

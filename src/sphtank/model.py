@@ -104,7 +104,8 @@ class Model:
         self.evaluations = 0
         self._moved = math.inf  # bound on displacement since the last sort, m
         self._last_step_move = 0.0
-        self.last_dt = 0.0
+        self.last_dt = 0.0  # the step taken last (shortened where it lands on an output time), s
+        self.stable_dt = 0.0  # the stable step (7.8-7.11) prepare() found for it, s
         self.limits = (0.0, 0.0, 0.0, 0.0)
         self.eos()
 
@@ -209,7 +210,7 @@ class Model:
         finally:
             self.bodies, self.wavemaker, self._absorbing = held
         settle_fluid(p.kind, p.vx, p.vy, p.vx_old, p.vy_old, 0.0)
-        self.time, self.steps, self.last_dt = 0.0, 0, 0.0
+        self.time, self.steps, self.last_dt, self.stable_dt = 0.0, 0, 0.0, 0.0
         self.sort()  # the bodies' particle index follows the order the relaxation left
         return steps
 
@@ -229,6 +230,7 @@ class Model:
             surface_elevation(self._gauge_x, p.x, p.y, p.rho, p.mass, self.pressure, p.kind,
                               self.cell_start, k, k.span, self.bounds[3], self._gauge_eta)
             self.wavemaker.start_step(self.time, dt, self._gauge_eta[0] - self.scene.water.depth)
+        self.stable_dt = dt
         return dt
 
     def advance(self, dt: float):

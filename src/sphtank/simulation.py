@@ -133,7 +133,7 @@ class TimeSeriesWriter:
         r = self.rows
         r["time"].append(m.time)
         r["step"].append(m.steps)
-        r["dt"].append(m.last_dt)
+        r["dt"].append(m.stable_dt)
         r["elevation"].append(self._eta - m.scene.water.depth)
         r["pressure"].append(self._pp.copy())
         r["coverage"].append(self._pw.copy())
@@ -196,7 +196,7 @@ class TimeSeriesWriter:
                 "coverage": (("time", "probe"), cov,
                              {"units": "1", "long_name": "fluid kernel coverage sum V_j W at the probe (1 wet, 0 dry)"}),
                 "step": ("time", np.array(r["step"], dtype=np.int64), {"units": "1", "long_name": "step number"}),
-                "dt": ("time", np.array(r["dt"]), {"units": "s", "long_name": "last time step"}),
+                "dt": ("time", np.array(r["dt"]), {"units": "s", "long_name": "stable time step of the last step (7.8-7.11; the step landing on an output time is shortened to it)"}),
                 "fluid_mass": ("time", np.array(r["mass"]), {"units": "kg m-1", "long_name": "fluid mass per unit width"}),
                 "kinetic_energy": ("time", np.array(r["ke"]), {"units": "J m-1", "long_name": "fluid kinetic energy per unit width"}),
                 "potential_energy": ("time", np.array(r["pe"]), {"units": "J m-1", "long_name": "fluid potential energy about the bed per unit width"}),
@@ -313,7 +313,7 @@ class Progress:
         rate = steps / wall if wall > 0 else 0.0
         eta = wall * (1 - done) / done if done > 0 else math.inf
         line = (f"{sim.model.scene.name}: t = {m.time:.3f} / {sim.stop_time:.3f} s ({100 * frac:.0f} %), "
-                f"step {m.steps}, dt = {m.last_dt:.2e} s, {rate:.0f} steps/s, ETA {eta:.0f} s")
+                f"step {m.steps}, dt = {m.stable_dt:.2e} s, {rate:.0f} steps/s, ETA {eta:.0f} s")
         if self.tty and (wall - self._last_tty > 0.5 or force):
             self.stream.write("\r" + line + " " * 4)
             self.stream.flush()

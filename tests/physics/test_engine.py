@@ -83,6 +83,11 @@ def test_outputs_land_exactly_on_their_times(load_case, tmp_path):
     sim.run()
     run = xr.open_dataset(tmp_path / "run.nc", engine="netcdf4")
     np.testing.assert_allclose(run.time.values, np.arange(9) * 0.0125, atol=1e-12)
+    # the dt recorded is the stable step (7.8-7.11), not the one shortened to land on the
+    # output time: at rest the acoustic limit C_CFL h / c, within 5 % of C_CFL h / c0
+    n = scene.numerics
+    c0 = n.sound_speed_coefficient * np.sqrt(scene.fluid.gravity * scene.water.depth)
+    np.testing.assert_allclose(run.dt.values[1:], n.cfl * n.h / c0, rtol=0.05)
 
 
 @pytest.mark.parametrize("extras", [(0.0, 0.0), (0.5, 0.1)])
