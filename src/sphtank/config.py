@@ -398,6 +398,11 @@ def _check_geometry(doc: dict) -> dict:
     dz = doc.get("damping")
     if dz is not None and dz["x_start"] >= length:
         problems.append(f"damping.x_start = {dz['x_start']!r}: must be < tank.length = {length!r}")
+    elif dz is not None and dz["x_start"] + dz["length"] > length + 0.5 * dx:
+        # the zone's strength ramps up over its length: past the end wall it never reaches full
+        problems.append(f"damping.length = {dz['length']!r}: the zone from damping.x_start = {dz['x_start']!r} "
+                        f"would end at {dz['x_start'] + dz['length']:.6g} m, beyond the end wall "
+                        f"(tank.length = {length!r}); must be <= {length - dz['x_start']:.6g}")
     boxes = []
     derived = {"bodies": copy.deepcopy(doc["bodies"]), "moorings": copy.deepcopy(doc["moorings"])}
     for i, b in enumerate(derived["bodies"]):
@@ -469,6 +474,9 @@ def _check_geometry(doc: dict) -> dict:
         if not 0.0 <= g["x"] <= length:
             problems.append(f"gauges[{i}] ({g['name']}) x = {g['x']!r}: outside the tank; "
                             f"must be 0 <= x <= {length!r}")
+        elif wm is not None and g["x"] <= wm["x"]:
+            problems.append(f"gauges[{i}] ({g['name']}) x = {g['x']!r}: at or behind the paddle "
+                            f"(wavemaker.x = {wm['x']!r}), where there is no water; must be > {wm['x']!r}")
     for kind in ("probes", "gauges"):
         names = [p["name"] for p in doc[kind]]
         dup = sorted({n for n in names if names.count(n) > 1})

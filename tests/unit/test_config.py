@@ -131,6 +131,14 @@ def test_a_wave_within_both_limits_does_not_warn(load_case):
     ({"water": {"x_max": 0.99}}, "dam_break",
      r"water from x = 0 \(water.x_min\) to 0.99 m \(water.x_max\): 49.5 particle spacings; .* set "
      r"water.x_max to 0.98 or 1, or water.x_min to 0.01$"),
+    # a damping zone past the end wall (its strength would never reach full) and a gauge
+    # behind the paddle (no water there)
+    ({"damping": {"x_start": 4.7, "length": 5.0}}, "wave_tank",
+     r"damping.length = 5.0: the zone from damping.x_start = 4.7 would end at 9.7 m, beyond the end "
+     r"wall \(tank.length = 7.0\); must be <= 2.3"),
+    ({"gauges": [{"name": "g", "x": 0.1}]}, "wave_tank",
+     r"gauges\[0\] \(g\) x = 0.1: at or behind the paddle \(wavemaker.x = 0.2\), where there is no water; "
+     r"must be > 0.2"),
 ])
 def test_more_bad_input_fails_before_compute_naming_the_key(load_case, overrides, case, match):
     # (issue "Robust": non-positive sizes and periods, a body outside the tank or overlapping
