@@ -345,18 +345,18 @@ def _check_geometry(doc: dict) -> dict:
     # tank at dx = 0.02 put fluid 0.01 m from the end wall's first layer, and a particle went
     # through the wall at 0.35 s), and a depth that is not stands the water up to dx/2 off
     # the still water level every gauge and the hydrostatic start refer to.
-    def _whole(key, size):
+    def _whole(size):
         cells = size / dx
         if abs(cells - round(cells)) <= 1e-6 * max(1.0, cells):
             return None
         return cells, math.floor(cells) * dx, math.ceil(cells) * dx
 
-    bad = _whole("water.depth", water["depth"])
+    bad = _whole(water["depth"])
     if bad:
         problems.append(f"water.depth = {water['depth']!r}: {bad[0]:.4g} particle spacings; the water must "
                         f"fill a whole number of numerics.dx = {dx!r}: set it to {bad[1]:.6g} or {bad[2]:.6g}")
     x0, x1 = water["x_min"], water["x_max"]
-    bad = _whole("span", x1 - x0)
+    bad = _whole(x1 - x0)
     if bad:
         # name the keys the user set: x_max defaults to tank.length, x_min to the paddle's x
         end = "tank.length" if abs(x1 - length) < 1e-12 else "water.x_max"

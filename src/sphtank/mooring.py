@@ -21,14 +21,16 @@ def anchor_on_bed(fairlead, angle_deg: float):
 def tension(length, rate, initial_length, pretension, stiffness, damping=0.0):
     """T = max(0, T0 + k (l - l_initial) + c dl/dt): tension only, Hookean while taut.
     The damping acts only on a taut line, and never makes the tension negative.
-    Vectorised over lines."""
+    Vectorised over lines: the readable form of the law, whose time-loop kernel
+    (kernels.body.line_loads) tests/unit/test_mooring.py holds equal to it."""
     spring = np.asarray(pretension) + np.asarray(stiffness) * (np.asarray(length) - np.asarray(initial_length))
     t = np.where(spring > 0.0, spring + np.asarray(damping) * np.asarray(rate), 0.0)
     return np.maximum(t, 0.0)
 
 
 def line_state(fairlead, anchor, fairlead_velocity):
-    """(length, dl/dt, unit vector from fairlead to anchor) of each line; arrays (n, 2)."""
+    """(length, dl/dt, unit vector from fairlead to anchor) of each line; arrays (n, 2).
+    (The reference of kernels.body.line_loads in tests/unit/test_mooring.py.)"""
     d = np.asarray(anchor, dtype=float) - np.asarray(fairlead, dtype=float)
     length = np.hypot(d[:, 0], d[:, 1])
     e = d / length[:, None]
