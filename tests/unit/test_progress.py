@@ -8,7 +8,7 @@ from sphtank.simulation import Progress
 
 
 def _sim(steps, t, start_step, start_time, wall):
-    model = SimpleNamespace(time=t, steps=steps, last_dt=1e-4, scene=SimpleNamespace(name="case"))
+    model = SimpleNamespace(time=t, steps=steps, last_dt=1e-4, stable_dt=1e-4, scene=SimpleNamespace(name="case"))
     return SimpleNamespace(model=model, stop_time=28.0, run_start_step=start_step,
                            run_start_time=start_time, run_start_wall=time.perf_counter() - wall)
 
