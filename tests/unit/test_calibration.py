@@ -99,3 +99,20 @@ def test_a_calibration_that_runs_out_of_runs_says_it_did_not_converge(load_case,
 def test_a_run_too_short_for_five_steady_periods_is_refused(load_case):
     with pytest.raises(config.SceneError, match="run.duration = 8.0: too short to calibrate"):
         calibration.calibrate(load_case("wave_tank", run={"duration": 8.0}), 2.95)
+
+
+@pytest.mark.parametrize("dx", [0.01, 0.02, 0.04])
+@pytest.mark.parametrize("period", [0.8, 1.0, 2.0])
+def test_the_calibration_tank_holds_whole_spacings_of_water(dx, period):
+    # the study's waves at each profile's dx: x_target + 2.5 L rounded to the cm is 13.85 m
+    # for T = 2.0 s, 682.5 spacings at dx = 0.02; the tank is lengthened to 13.86 m
+    import yaml
+    from conftest import CASES
+
+    base = yaml.safe_load((CASES / "wave_tank.yaml").read_text())
+    scene = calibration.calibration_scene(base, period, 0.08, 2.95, numerics={"dx": dx})
+    cells = (scene.tank.length - scene.wavemaker.x) / dx
+    assert abs(cells - round(cells)) < 1e-6
+    L = linear_waves.wavelength(period, D)
+    assert scene.tank.length >= 2.95 + 2.5 * L - 0.005  # room for a wavelength and the 1.5 L zone
+    assert scene.damping.x_start + scene.damping.length == pytest.approx(scene.tank.length, abs=0.5 * dx)
