@@ -146,7 +146,7 @@ def test_calibrated_empty_tank_meets_height_reflection_and_level(tmp_path, pisto
     usually lands within the 2 % at once (the rescaling loop itself is
     tests/unit/test_calibration.py).  (The quick profile's calibration of the same wave,
     results/quick/calibration/case2.json, converged in two runs: Biesel's stroke gives
-    0.86 H at 2.95 m, the wave's decay; K_R 0.02.)  About 2 minutes."""
+    0.86 H at 2.95 m, the wave's decay; K_R 0.02.)  About 100 s (one run)."""
     from conftest import CASES
     from sphtank.calibration import calibrate
 
