@@ -105,10 +105,8 @@ def calibration_scene(base_doc, period, height, x_target, numerics=None, name=No
     L = float(linear_waves.wavelength(period, depth))
     length = round(max(doc["tank"]["length"], x_target + 2.5 * L), 2)
     paddle_x = doc["wavemaker"]["x"]
-    dx = doc["numerics"]["dx"]
-    cells = (length - paddle_x) / dx
-    if abs(cells - round(cells)) > 1e-6 * cells:  # the water must fill whole cells (config)
-        length = round(paddle_x + math.ceil(cells) * dx, 6)
+    dx = doc["numerics"]["dx"]  # the water must fill whole cells (config): round up to them
+    length = round(paddle_x + math.ceil((length - paddle_x) / dx - 1e-6) * dx, 6)
     t_steady = 2.0 * period * 2 + (x_target - paddle_x) / float(linear_waves.group_speed(period, depth))
     doc = config.merge(doc, {
         "name": name or f"waves_T{period:g}_H{height:g}",

@@ -322,6 +322,7 @@ def _check_geometry(doc: dict) -> dict:
     problems = []
     tank, water, num = doc["tank"], doc["water"], doc["numerics"]
     length, height, dx = tank["length"], tank["height"], num["dx"]
+    wm = doc.get("wavemaker")
     if water["depth"] > height:
         problems.append(f"water.depth = {water['depth']!r}: deeper than the tank "
                         f"(tank.height = {height!r}); must be <= {height!r}")
@@ -360,15 +361,13 @@ def _check_geometry(doc: dict) -> dict:
     if bad:
         # name the keys the user set: x_max defaults to tank.length, x_min to the paddle's x
         end = "tank.length" if abs(x1 - length) < 1e-12 else "water.x_max"
-        start = ("wavemaker.x" if "wavemaker" in doc and abs(x0 - doc["wavemaker"]["x"]) < 1e-12
-                 else "water.x_min")
+        start = "wavemaker.x" if wm is not None and abs(x0 - wm["x"]) < 1e-12 else "water.x_min"
         ends = [x0 + bad[1]] + ([x0 + bad[2]] if end == "tank.length" or x0 + bad[2] <= length + 1e-12 else [])
         starts = [x for x in (x1 - bad[2], x1 - bad[1]) if x >= 0.0]
         problems.append(f"water from x = {x0:.6g} ({start}) to {x1:.6g} m ({end}): {bad[0]:.4g} particle "
                         f"spacings; the water must fill a whole number of numerics.dx = {dx!r}: set {end} to "
                         + " or ".join(f"{x:.6g}" for x in ends) + f", or {start} to "
                         + " or ".join(f"{x:.6g}" for x in starts))
-    wm = doc.get("wavemaker")
     if wm is not None:
         if "motion_file" not in wm:
             for key in ("wave_height", "wave_period"):
