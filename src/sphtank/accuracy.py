@@ -50,6 +50,14 @@ PADDLE_X = 0.2
 FIXED_BOX_PROBES = ("P2", "P3", "P4", "P5", "P6", "P7", "P8")
 
 
+def _still_water(overrides):
+    """still_water.yaml with overrides, from the lattice start of every wave case (the file's
+    relaxation before t = 0 left out, so the scenes are those the benchmark was built on)."""
+    doc = config.load(CASES / "still_water.yaml").raw
+    doc["numerics"].pop("relaxation_time", None)
+    return config.from_dict(config.merge(doc, overrides))
+
+
 def choice_tag(choice: dict) -> str:
     return (f"{choice['integrator']}_c{choice['sound_speed_coefficient']:g}_"
             f"{choice['boundary_correction']}")
@@ -94,7 +102,7 @@ def scene_for(run):
     num = _numerics(dx, choice)
     out = {"snapshot_times": []}
     if metric == "hydrostatic":
-        return config.load(CASES / "still_water.yaml", {
+        return _still_water({
             "tank": {"length": 2.0}, "numerics": num, "run": {"duration": 1.0 if run["short"] else 3.0},
             "output": {**out, "every": 0.005},
             "probes": [{"name": "p_0.1", "x": 1.0, "y": 0.1}, {"name": "p_0.3", "x": 1.0, "y": 0.3}],
@@ -118,7 +126,7 @@ def scene_for(run):
     if metric == "heave_decay":
         box = {"name": "box", "center": [3.0, 0.60], "width": 0.40, "height": 0.15, "motion": "free",
                "density": 700.0}
-        return config.load(CASES / "still_water.yaml", {
+        return _still_water({
             "tank": {"length": 6.0}, "numerics": num, "run": {"duration": 2.2},
             "output": {**out, "every": 0.01}, "probes": [], "gauges": [], "bodies": [box]})
     raise ValueError(f"metric {metric!r}: must be one of {METRICS}")

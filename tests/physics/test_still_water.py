@@ -22,7 +22,16 @@ def _run_still_water(out, numerics, duration, snapshot_times):
 
 @pytest.fixture(scope="module")
 def still_water(tmp_path_factory):
+    # the case as configured: 4 s of relaxation before t = 0 (still_water.yaml), then 5 s
     return _run_still_water(tmp_path_factory.mktemp("still_water"), {"dx": 0.02}, 5.0, [0.0, 5.0])
+
+
+@pytest.fixture(scope="module")
+def lattice_start(tmp_path_factory):
+    # the plain lattice start of every wave case (the paper's): 2 s, the bottom row's slip
+    # runs over 1.0-1.8 s
+    return _run_still_water(tmp_path_factory.mktemp("lattice_start"), {"dx": 0.02, "relaxation_time": 0.0},
+                            2.0, [0.0])
 
 
 def _mean_last_second(run, probe):
@@ -30,16 +39,15 @@ def _mean_last_second(run, probe):
     return float(run.pressure.sel(probe=probe).where(run.time >= run.time[-1] - 1.0, drop=True).mean())
 
 
-def test_pressure_at_0_3m_is_hydrostatic_within_2pct(still_water):
-    _, run, _ = still_water
-    assert abs(_mean_last_second(run, "p_0.3") / (RHO0 * G * (DEPTH - 0.3)) - 1.0) < 0.02
-
-
-def test_pressure_at_0_1m_is_hydrostatic_within_2pct(still_water):
-    # Measured +0.7 % (particle_mass = hydrostatic; with rho0 dx^2 masses it was +2.6 %,
-    # the volumes m/rho short of the lattice cells by up to 1 % at the bed)
-    _, run, _ = still_water
-    assert abs(_mean_last_second(run, "p_0.1") / (RHO0 * G * (DEPTH - 0.1)) - 1.0) < 0.02
+@pytest.mark.parametrize("start", ["still_water", "lattice_start"])
+@pytest.mark.parametrize("probe,y", [("p_0.1", 0.1), ("p_0.3", 0.3)])
+def test_pressure_is_hydrostatic_within_2pct(request, start, probe, y):
+    # Measured over the last second: relaxed +0.7 % (0.1 m) and +1.0 % (0.3 m); from the
+    # lattice within +0.3 to +1.2 % in every 0.5 s window of 8 s (particle_mass =
+    # hydrostatic; with rho0 dx^2 masses +2.6 % at 0.1 m, the volumes m/rho short of the
+    # lattice cells by up to 1 % at the bed)
+    _, run, _ = request.getfixturevalue(start)
+    assert abs(_mean_last_second(run, probe) / (RHO0 * G * (DEPTH - y)) - 1.0) < 0.02
 
 
 def test_no_fluid_below_bed_or_inside_a_wall(still_water):
@@ -70,18 +78,34 @@ def _peak_speed_after_1s(run):
     return float(run.max_speed.where(run.time >= 1.0, drop=True).max())
 
 
-def test_peak_speed_below_2_5pct_of_shallow_water_speed_after_1s(still_water):
+def test_peak_speed_below_2pct_of_shallow_water_speed_after_1s(still_water):
+    # Measured 0.027 m/s = 1.1 % of sqrt(g d) after the relaxation of still_water.yaml
+    _, run, _ = still_water
+    assert _peak_speed_after_1s(run) < 0.02 * np.sqrt(G * DEPTH)
+
+
+def test_relaxation_settles_the_bottom_row_into_the_beds_hollows(still_water):
+    # x phase of the bottom fluid row against the bed columns: 0 above a bed particle (the
+    # lattice start), 1/2 in a hollow; measured 0.47 after 4 s of relaxation
+    _, _, fields = still_water
+    fluid = fields.kind.values == 0
+    x, y = fields.x.values[0, fluid], fields.y.values[0, fluid]
+    phase = ((x[y < 0.02] - 0.01) / 0.02) % 1.0
+    assert np.mean(np.minimum(phase, 1.0 - phase)) > 0.4
+
+
+def test_lattice_start_peak_speed_below_2_5pct_after_1s(lattice_start):
     # Measured 0.054 m/s = 2.2 % of sqrt(g d) at t = 1.0-1.8 s: a slip of the bottom fluid
     # row over the bed's square lattice starts at both corners and runs to the centre at
     # about 4 m/s, each particle moving 0.054 m/s as it passes; below 1.6 % after 2.5 s.
-    # The issue's 2 % is the xfail below.
-    _, run, _ = still_water
+    _, run, _ = lattice_start
     assert _peak_speed_after_1s(run) < 0.025 * np.sqrt(G * DEPTH)
 
 
-@pytest.mark.xfail(strict=True, reason="measured 0.054 m/s = 2.2 % of sqrt(g d): the bottom-row slip (issue Engine: 2 %)")
-def test_peak_speed_below_2pct_of_shallow_water_speed_after_1s(still_water):
-    _, run, _ = still_water
+@pytest.mark.xfail(strict=True, reason="measured 0.054 m/s = 2.2 % of sqrt(g d) from the plain lattice: "
+                                       "the bottom-row slip, which still_water.yaml's relaxation removes")
+def test_lattice_start_peak_speed_below_2pct_after_1s(lattice_start):
+    _, run, _ = lattice_start
     assert _peak_speed_after_1s(run) < 0.02 * np.sqrt(G * DEPTH)
 
 
@@ -94,9 +118,9 @@ def test_outputs_describe_themselves(still_water):
     assert fields.sizes["snapshot"] == 2 and fields.x.dtype == np.float32
 
 
-def test_gauge_reads_initial_level_well_below_dx(still_water):
+def test_gauge_reads_initial_level_well_below_dx(lattice_start):
     # at t = 0 the lattice fills exactly 0 <= y <= d: the coverage-1/2 surface is at y = d
-    scene, run, _ = still_water
+    scene, run, _ = lattice_start
     assert float(abs(run.elevation.isel(time=0)).max()) < 0.05 * scene.numerics.dx
 
 
@@ -118,30 +142,13 @@ def test_still_water_holds_with_a_wide_kernel(tmp_path, h_over_dx):
     # water sank through it at 0.16 s; with the layers its support needs it holds
     # (measured over 2 s at dx = 0.04: p at 0.1 and 0.3 m +0.3 and +0.7 % at h = 2 dx,
     # peak speed after 1 s 0.5 % (2 dx) and 1.3 % (2.5 dx) of sqrt(g d))
-    _, run, fields = _run_still_water(tmp_path, {"dx": 0.04, "h_over_dx": h_over_dx}, 2.0, [2.0])
+    _, run, fields = _run_still_water(tmp_path, {"dx": 0.04, "h_over_dx": h_over_dx, "relaxation_time": 0.0},
+                                      2.0, [2.0])
     assert float(fields.y.where(fields.kind == 0).min()) > -0.02
     for probe, y in (("p_0.1", 0.1), ("p_0.3", 0.3)):
         assert abs(_mean_last_second(run, probe) / (RHO0 * G * (DEPTH - y)) - 1.0) < 0.02
     after = run.max_speed.where(run.time >= 1.0, drop=True)
     assert float(after.max()) < 0.025 * np.sqrt(G * DEPTH)
-
-
-def test_relaxation_before_t0_settles_the_bottom_row_and_calms_still_water(tmp_path):
-    # numerics.relaxation_time (off by default): 4 s of damped settling (tau 0.3 s) lets
-    # the bottom row slide into the bed's hollows before t = 0.  Measured over 5 s at
-    # dx = 0.02: peak speed after 1 s 0.027 m/s = 1.1 % of sqrt(g d) (2.2 % without), p at
-    # 0.1 and 0.3 m +0.7 and +1.0 % over the last second.
-    _, run, fields = _run_still_water(tmp_path, {"dx": 0.02, "relaxation_time": 4.0}, 3.0, [0.0])
-    assert float(run.time[0]) == 0.0 and float(run.max_speed.isel(time=0)) == 0.0
-    # the bottom row sits in the hollows: x phase against the bed columns near 1/2
-    fluid = fields.kind.values == 0
-    x, y = fields.x.values[0, fluid], fields.y.values[0, fluid]
-    phase = ((x[y < 0.02] - 0.01) / 0.02) % 1.0
-    assert np.mean(np.minimum(phase, 1.0 - phase)) > 0.4
-    after = run.max_speed.where(run.time >= 1.0, drop=True)
-    assert float(after.max()) < 0.02 * np.sqrt(G * DEPTH)
-    for probe, yp in (("p_0.1", 0.1), ("p_0.3", 0.3)):
-        assert abs(_mean_last_second(run, probe) / (RHO0 * G * (DEPTH - yp)) - 1.0) < 0.02
 
 
 def test_relaxation_holds_the_paddle_and_a_moored_body(load_case):
