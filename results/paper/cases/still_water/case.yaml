@@ -15,6 +15,7 @@ numerics:
   alpha: 0.01
   cfl: 0.2
   integrator: verlet
+  relaxation_time: 4.0
   verlet_reset_every: 40
   xsph_epsilon: 0.0
   density_diffusion: 0.0
