@@ -22,6 +22,9 @@ run_threads: {paper: 2, quick: 2, smoke: 1}
 
 # engine validation cases (config/cases/<name>.yaml)
 engine_cases: [still_water, dam_break]
+# the dam break's surge front against this experiment (table and figure of the engine case)
+dam_break:
+  reference: config/reference/dambreak_front_koshizuka_oka_1996.txt
 
 # waves calibrated in the empty tank: the stroke that gives H at calibration.x_target
 waves:

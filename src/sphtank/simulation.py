@@ -104,7 +104,7 @@ class TimeSeriesWriter:
         self._bx0, self._by0 = self._bxc.copy(), self._byc.copy()
         self.rows = {k: [] for k in ("time", "step", "dt", "elevation", "pressure", "coverage", "loads",
                                      "motion", "velocity", "tension",
-                                     "mass", "ke", "pe", "dev", "vmax", "n_fluid")}
+                                     "mass", "ke", "pe", "dev", "vmax", "n_fluid", "x_min", "x_max", "y_max")}
         self.attrs = dict(attrs or {})
 
     def __call__(self, sim):
@@ -130,6 +130,7 @@ class TimeSeriesWriter:
             body_loads(p.x, p.y, m.ax, m.ay, p.mass, p.kind, self._bxc, self._byc, self._loads)
         mass, ke, pe, dev, vmax, nf = checks.fluid_diagnostics(p.x, p.y, p.vx, p.vy, p.rho, p.mass,
                                                           p.kind, -k.gy, k.rho0)
+        x_min, x_max, y_max = checks.fluid_extent(p.x, p.y, p.kind)
         r = self.rows
         r["time"].append(m.time)
         r["step"].append(m.steps)
@@ -147,12 +148,17 @@ class TimeSeriesWriter:
         r["dev"].append(dev)
         r["vmax"].append(vmax)
         r["n_fluid"].append(nf)
+        r["x_min"].append(x_min)
+        r["x_max"].append(x_max)
+        r["y_max"].append(y_max)
 
     def state(self):
         return {k: list(v) for k, v in self.rows.items()}
 
     def load_state(self, st):
-        self.rows = {k: list(v) for k, v in st.items()}
+        n = len(st["time"])
+        # a checkpoint written before a diagnostic existed resumes with NaN for its rows so far
+        self.rows = {k: list(st[k]) if k in st else [np.nan] * n for k in self.rows}
 
     def dataset(self) -> xr.Dataset:
         r = self.rows
@@ -203,6 +209,9 @@ class TimeSeriesWriter:
                 "max_density_deviation": ("time", np.array(r["dev"]), {"units": "1", "long_name": "largest |rho/rho0 - 1| over the fluid"}),
                 "max_speed": ("time", np.array(r["vmax"]), {"units": "m s-1", "long_name": "largest fluid particle speed"}),
                 "fluid_particles": ("time", np.array(r["n_fluid"], dtype=np.int64), {"units": "1", "long_name": "number of fluid particles"}),
+                "fluid_x_min": ("time", np.array(r["x_min"]), {"units": "m", "long_name": "smallest x of a fluid particle"}),
+                "fluid_x_max": ("time", np.array(r["x_max"]), {"units": "m", "long_name": "largest x of a fluid particle (the surge front of a dam break)"}),
+                "fluid_y_max": ("time", np.array(r["y_max"]), {"units": "m", "long_name": "largest y of a fluid particle (run-up, splash)"}),
             },
             coords={
                 "time": ("time", np.array(r["time"]), {"units": "s", "long_name": "simulated time"}),

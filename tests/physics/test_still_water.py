@@ -124,6 +124,19 @@ def test_gauge_reads_initial_level_well_below_dx(lattice_start):
     assert float(abs(run.elevation.isel(time=0)).max()) < 0.05 * scene.numerics.dx
 
 
+def test_fluid_extent_is_the_lattice_at_t0_and_stays_within_half_dx(lattice_start):
+    # run.nc fluid_x_min, fluid_x_max, fluid_y_max: the lattice's outer particles at t = 0
+    # (centres dx/2 inside the water's outline); in still water they stay within dx/2
+    scene, run, _ = lattice_start
+    dx, L, d = scene.numerics.dx, scene.tank.length, scene.water.depth
+    start = run.isel(time=0)
+    assert np.isclose(float(start.fluid_x_min), dx / 2, atol=1e-6)
+    assert np.isclose(float(start.fluid_x_max), L - dx / 2, atol=1e-6)
+    assert np.isclose(float(start.fluid_y_max), d - dx / 2, atol=1e-6)
+    for var, ref in (("fluid_x_min", dx / 2), ("fluid_x_max", L - dx / 2), ("fluid_y_max", d - dx / 2)):
+        assert float(abs(run[var] - ref).max()) < dx / 2, var
+
+
 @pytest.mark.parametrize("h_over_dx,layers", [(1.3, 2), (1.5, 2), (2.0, 3), (2.5, 4)])
 def test_wider_kernels_get_the_wall_layers_their_support_needs(h_over_dx, layers):
     # layer k lies k dx from the first fluid row; the support 2h reaches those with k dx < 2h

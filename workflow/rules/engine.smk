@@ -27,3 +27,31 @@ rule run_case:
     threads: RUN_THREADS
     script:
         "../scripts/run_case.py"
+
+
+rule table_dam_break_front:
+    """The engine's dam break: surge front against Koshizuka & Oka (1996)."""
+    input:
+        run="results/{profile}/cases/dam_break/run.nc",
+        case="results/{profile}/cases/dam_break/case.yaml",
+        reference=config["dam_break"]["reference"],
+    output:
+        csv="results/{profile}/tables/dam_break_front.csv",
+        md="results/{profile}/tables/dam_break_front.md",
+    log:
+        "results/{profile}/logs/table_dam_break_front.log",
+    script:
+        "../scripts/table_dam_break_front.py"
+
+
+rule fig_dam_break_front:
+    input:
+        run="results/{profile}/cases/dam_break/run.nc",
+        case="results/{profile}/cases/dam_break/case.yaml",
+        reference=config["dam_break"]["reference"],
+    output:
+        "results/{profile}/figures/fig_dam_break_front.png",
+    log:
+        "results/{profile}/logs/fig_dam_break_front.log",
+    script:
+        "../scripts/fig_dam_break_front.py"

@@ -50,6 +50,12 @@ properties:
     required: [window]
     properties:
       window: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "steady window, s"}
+  dam_break:
+    type: object
+    additionalProperties: false
+    required: [reference]
+    properties:
+      reference: {type: string, description: "surge-front data (time s, front x m; first line its source), path from the project root"}
   fixed_box:
     type: object
     additionalProperties: false

@@ -83,3 +83,21 @@ def fluid_diagnostics(x, y, vx, vy, rho, mass, kind, g, rho0):
             dev = d
         n += 1
     return m_tot, ke, pe, dev, np.sqrt(v2max), n
+
+
+@njit(cache=True)
+def fluid_extent(x, y, kind):
+    """Smallest and largest x and largest y of a fluid particle (m): the surge front of a
+    dam break, the run-up or splash height; (nan, nan, nan) with no fluid."""
+    x_min = np.inf
+    x_max = -np.inf
+    y_max = -np.inf
+    for i in range(x.shape[0]):
+        if kind[i] != FLUID:
+            continue
+        x_min = min(x_min, x[i])
+        x_max = max(x_max, x[i])
+        y_max = max(y_max, y[i])
+    if x_max < x_min:
+        return np.nan, np.nan, np.nan
+    return x_min, x_max, y_max
