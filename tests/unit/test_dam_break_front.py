@@ -48,3 +48,22 @@ def test_reference_file_reads_times_fronts_and_source():
     t, x, source = dam_break.read_front_reference(REFERENCE / "dambreak_front_koshizuka_oka_1996.txt")
     assert len(t) == len(x) == 15 and np.all(np.diff(t) > 0) and np.all(np.diff(x) > 0)
     assert "Koshizuka" in source
+
+
+@pytest.mark.parametrize("status", ["completed", "failed: run unstable at t = 0.717613 s"])
+def test_table_states_its_numbers_and_a_stopped_run(tmp_path, load_case, status):
+    from conftest import REFERENCE
+    from sphtank.study.tables import dam_break_front
+
+    t = np.linspace(0.0, 0.75, 76)
+    run = _run(t, 1.0 + 4.0 * t)
+    run.attrs.update({"case": "dam_break", "dx_m": 0.02, "git_commit": "0" * 40, "git_dirty": 0,
+                      "status": status, "simulated_time_s": 0.75})
+    table, stats = dam_break_front(run, load_case("dam_break"), REFERENCE / "dambreak_front_koshizuka_oka_1996.txt",
+                                   tmp_path / "t.csv", tmp_path / "t.md")
+    md, csv = (tmp_path / "t.md").read_text(), (tmp_path / "t.csv").read_text()
+    # 14 points inside the 4 m tank; the last (0.751 s, 4.132 m) lies beyond the run and the wall
+    assert stats["points"] == int(table.compared.sum()) == 14
+    assert f"{stats['mean_abs_error_pct']:.2f} %" in md and f"{stats['max_abs_error_pct']:.2f} %" in csv
+    assert "Koshizuka" in md and "case dam_break, dx = 0.02 m" in md
+    assert ("RUN STOPPED at t = 0.750 s" in md) == (status != "completed")

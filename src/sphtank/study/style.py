@@ -12,6 +12,9 @@ def source_line(run, what="") -> str:
     line = f"case {a.get('case', '?')}, dx = {a.get('dx_m', '?')} m, run commit {commit}"
     if here[:10] != commit[:10]:
         line += f", figure commit {here[:10]}{' (dirty)' if dirty else ''}"
+    status = str(a.get("status", "completed"))
+    if status != "completed":  # a run the guards stopped: its numbers end there
+        line += f"; RUN STOPPED at t = {float(a.get('simulated_time_s', float('nan'))):.3f} s ({status[:160]})"
     return line + (f"; {what}" if what else "")
 
 

@@ -63,26 +63,18 @@ def dam_break_front(run, scene, reference_path, csv_path, md_path):
     stats = dam_break.summary(table)
     src = source_line(run, f"front = furthest fluid particle (run.nc fluid_x_max, every "
                       f"{float(run.time[1] - run.time[0]):g} s, linear between outputs); reference: {source}")
-    head = (f"# {src}
-# compared points {stats['points']}: mean |error| {stats['mean_abs_error_pct']:.2f} %, "
+    head = (f"# {src}\n# compared points {stats['points']}: mean |error| {stats['mean_abs_error_pct']:.2f} %, "
             f"largest {stats['max_abs_error_pct']:.2f} % at {stats['max_at_s']:.3f} s "
-            f"(engine issue: within 5 %)
-")
+            f"(engine issue: within 5 %)\n")
     write_text(head + provenance_comment(run.attrs) + table.to_csv(index=False, float_format="%.4g"), csv_path)
-    md = (f"# Dam break: surge front against Koshizuka & Oka (1996)
-
-_{src}_
-
-"
+    md = (f"# Dam break: surge front against Koshizuka & Oka (1996)\n\n_{src}_\n\n"
           f"Compared points: {stats['points']}; mean |error| **{stats['mean_abs_error_pct']:.2f} %**, largest "
           f"**{stats['max_abs_error_pct']:.2f} %** at {stats['max_at_s']:.3f} s (the engine issue asks for 5 %). "
           "Points whose front lies within 2h of the end wall, or beyond the run, are listed but not compared. "
           "The SPH front leads the experiment at 0.2-0.4 s and the lead grows as dx falls "
-          "(README, engine notes).
-
-"
-          + table.round({"reference_m": 3, "sph_m": 3, "error_pct": 2, "time_s": 4}).to_markdown(index=False) + "
-")
+          "(README, engine notes).\n\n"
+          + table.round({"reference_m": 3, "sph_m": 3, "error_pct": 2, "time_s": 4}).to_markdown(index=False)
+          + "\n")
     md += provenance_details(provenance_comment(run.attrs, prefix="").splitlines(), code=True)
     write_text(md, md_path)
     return table, stats
