@@ -47,7 +47,7 @@ def test_reference_file_reads_times_fronts_and_source():
 
     t, x, source = dam_break.read_front_reference(REFERENCE / "dambreak_front_koshizuka_oka_1996.txt")
     assert len(t) == len(x) == 15 and np.all(np.diff(t) > 0) and np.all(np.diff(x) > 0)
-    assert "Koshizuka" in source
+    assert "Koshizuka" in source and "421-434" in source and source.isascii()
 
 
 @pytest.mark.parametrize("status", ["completed", "failed: run unstable at t = 0.717613 s"])

@@ -16,7 +16,9 @@ def read_front_reference(path) -> tuple[np.ndarray, np.ndarray, str]:
     data = np.loadtxt(path, skiprows=2, ndmin=2)
     if data.shape[1] < 2 or len(data) == 0:
         raise ValueError(f"{path}: expected two columns (time s, front x m) after two header lines")
-    return data[:, 0], data[:, 1], lines[0].strip()
+    # ASCII only (the distributed file's page range holds a stray U+0096 for its dash)
+    source = "".join(c if 32 <= ord(c) < 127 else "-" for c in lines[0].strip())
+    return data[:, 0], data[:, 1], source
 
 
 def front_errors(run, scene, t_ref, x_ref) -> pd.DataFrame:
