@@ -14,6 +14,7 @@ numerics:
   alpha: 0.1
   cfl: 0.2
   integrator: verlet
+  density_bound: 0.2
   verlet_reset_every: 40
   xsph_epsilon: 0.0
   density_diffusion: 0.0
@@ -24,7 +25,6 @@ numerics:
     beta: 0.8
     free_bodies: false
   cells_per_support: 2
-  density_bound: 0.1
   sound_speed_depth: 2.0
 run:
   duration: 1.0
