@@ -180,3 +180,23 @@ def test_relaxation_holds_the_paddle_and_a_moored_body(load_case):
         assert (x, y) == before[pid]
     assert np.array_equal(m.bodies.q, q) and not m.bodies.v.any()
     assert not m.p.vx[m.p.kind == 0].any() and not m.p.vy[m.p.kind == 0].any()
+
+
+def test_workflow_table_finds_the_case_within_every_bound(still_water, tmp_path):
+    # tables/still_water_hydrostatics (analysis.still_water) on the case as configured
+    from sphtank.study.tables import still_water_checks
+
+    scene, run, _ = still_water
+    table = still_water_checks(run, scene, tmp_path / "t.csv", tmp_path / "t.md")
+    assert len(table) == 6 and table.within.all(), table  # 3 probes, speed, level, mass
+    assert "after 4 s of relaxation" in (tmp_path / "t.md").read_text()
+
+
+def test_workflow_table_flags_the_lattice_starts_peak_speed(lattice_start):
+    from sphtank.analysis import still_water as checks
+
+    scene, run, _ = lattice_start
+    table = checks.checks(run, scene).set_index("check")
+    speed = table[table.index.str.startswith("peak fluid speed")].iloc[0]
+    assert not speed.within and 2.0 < speed.sph < 2.5
+    assert table[table.index.str.startswith("pressure")].within.all()

@@ -23,7 +23,7 @@ from sphtank.study import cases as study_cases  # noqa: E402
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
 STUDY_TABLES = ["table4_floating_immersion", "table5_energy_flux", "table6_fixed_vs_floating",
                 "table_length_study", "table_density_study", "fixed_box_pressure", "case2_rmse",
-                "dam_break_front"]
+                "dam_break_front", "still_water_hydrostatics"]
 FIGURES = ["fig03_fixed_box_pressure", "fig06_case2_elevations", "fig07_case2_spectra",
            "fig08_case2_motions", "fig09_case2_tensions", "fig10_immersion_elevations",
            "fig11_immersion_motions", "fig12_length_reflection_transmission", "fig13_velocity_fields",

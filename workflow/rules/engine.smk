@@ -55,3 +55,17 @@ rule fig_dam_break_front:
         "results/{profile}/logs/fig_dam_break_front.log",
     script:
         "../scripts/fig_dam_break_front.py"
+
+
+rule table_still_water:
+    """The engine's still water against the engine issue's bounds."""
+    input:
+        run="results/{profile}/cases/still_water/run.nc",
+        case="results/{profile}/cases/still_water/case.yaml",
+    output:
+        csv="results/{profile}/tables/still_water_hydrostatics.csv",
+        md="results/{profile}/tables/still_water_hydrostatics.md",
+    log:
+        "results/{profile}/logs/table_still_water.log",
+    script:
+        "../scripts/table_still_water.py"

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..analysis import dam_break
+from ..analysis import dam_break, still_water
 from ..analysis.fixed_box import clip_window, compare
 from ..output import provenance_comment, provenance_details, write_text
 from .style import source_line
@@ -80,4 +80,24 @@ def dam_break_front(run, scene, reference_path, csv_path, md_path):
     return table, stats
 
 
-__all__ = ["fixed_box_pressure", "dam_break_front"]
+def still_water_checks(run, scene, csv_path, md_path):
+    """The engine's still-water case against the engine issue's bounds."""
+    table = still_water.checks(run, scene)
+    relax = scene.numerics.relaxation_time
+    start = (f"after {relax:g} s of relaxation before t = 0" if relax > 0
+             else "from the plain fluid lattice")
+    src = source_line(run, f"{float(run.time[-1]):g} s {start}")
+    write_text(f"# {src}\n" + provenance_comment(run.attrs) + table.to_csv(index=False, float_format="%.4g"),
+               csv_path)
+    md = (f"# Still water: hydrostatics against the engine issue's bounds\n\n_{src}_\n\n"
+          f"{int(table.within.sum())} of {len(table)} checks within their bounds. Pressures and the speed are "
+          "in % of their references (rho0 g (d - y) and sqrt(g d)); the mass must hold to round-off. "
+          "From the plain lattice the bottom row slides into the bed's hollows at 1-2 s and the peak "
+          "speed reaches 2.2 % of sqrt(g d) at dx = 0.02 (README, engine notes).\n\n"
+          + table.round({"sph": 4}).to_markdown(index=False) + "\n")
+    md += provenance_details(provenance_comment(run.attrs, prefix="").splitlines(), code=True)
+    write_text(md, md_path)
+    return table
+
+
+__all__ = ["fixed_box_pressure", "dam_break_front", "still_water_checks"]
