@@ -86,8 +86,10 @@ def test_peak_speed_below_2pct_of_shallow_water_speed_after_1s(still_water):
 
 def test_relaxation_settles_the_bottom_row_into_the_beds_hollows(still_water):
     # x phase of the bottom fluid row against the bed columns: 0 above a bed particle (the
-    # lattice start), 1/2 in a hollow; measured 0.47 after 4 s of relaxation
-    _, _, fields = still_water
+    # lattice start), 1/2 in a hollow; measured 0.47 after 4 s of relaxation; the clock
+    # starts after it, from rest
+    _, run, fields = still_water
+    assert float(run.time[0]) == 0.0 and float(run.max_speed.isel(time=0)) == 0.0
     fluid = fields.kind.values == 0
     x, y = fields.x.values[0, fluid], fields.y.values[0, fluid]
     phase = ((x[y < 0.02] - 0.01) / 0.02) % 1.0
