@@ -167,7 +167,7 @@ def make(wm, depth, g):
         return piston
     return AbsorbingPiston(piston, depth, g, gauge_offset=ab["gauge_offset"],
                            gain=ab["gain"], drift_periods=ab["drift_periods"],
-                           limit_acceleration=ab["limit_acceleration"])
+                           limit_acceleration=ab["limit_acceleration"], filter_time=ab.get("filter_time", 0.0))
 
 
 class AbsorbingPiston:
@@ -182,13 +182,15 @@ class AbsorbingPiston:
     once the drift exceeds a fraction of the stroke).  The gain G is omega / m1(kd), exact
     for a regular wave of the paddle's frequency, or sqrt(g/d), the shallow-water gain of
     (8.8).  The change of u_c + u_d per step is limited to `limit_acceleration` times the
-    largest theoretical paddle acceleration (8.11).  eta_T is the first-order target
+    largest theoretical paddle acceleration (8.11).  With `filter_time` tau > 0, eta_R passes
+    a first-order low-pass filter, e <- e + (1 - exp(-dt/tau)) (eta_R - e), before the gain
+    (not in method.md; a phase lag of atan(omega tau) at the wave's frequency).  eta_T is the first-order target
     elevation at the gauge, (H/2) f(t) cos(omega t + delta - k x_g) with x_g measured
     from the paddle's rest face.
     """
 
     def __init__(self, piston: Piston, depth, g, gauge_offset, gain="frequency",
-                 drift_periods=4.0, limit_acceleration=2.0):
+                 drift_periods=4.0, limit_acceleration=2.0, filter_time=0.0):
         self.piston = piston
         k = linear_waves.wavenumber(2.0 * math.pi / piston.omega, depth, g)
         self.k = float(k)
@@ -201,7 +203,8 @@ class AbsorbingPiston:
         self.deviation = 0.0  # D, m
         self.correction = 0.0  # u_c + u_d of the current step, m/s
         self.t_step = 0.0
-        self.last_eta_reflected = 0.0
+        self.last_eta_reflected = 0.0  # eta_R as the gain sees it (filtered when filter_time > 0), m
+        self.filter_time = float(filter_time)
 
     def target_elevation(self, t):
         """eta_T at the absorption gauge (m)."""
@@ -213,7 +216,11 @@ class AbsorbingPiston:
         """Set the correction velocity for the step from t, given eta_M at the gauge (m)."""
         uc = 0.0
         if t >= self.piston.ramp_time and math.isfinite(eta_measured):
-            self.last_eta_reflected = eta_measured - self.target_elevation(t)
+            eta_r = eta_measured - self.target_elevation(t)
+            if self.filter_time > 0.0:
+                a = 1.0 - math.exp(-max(dt_guess, 0.0) / self.filter_time)
+                eta_r = self.last_eta_reflected + a * (eta_r - self.last_eta_reflected)
+            self.last_eta_reflected = eta_r
             uc = -self.gain * self.last_eta_reflected
         ud = -self.deviation / self.drift_time
         new = uc + ud

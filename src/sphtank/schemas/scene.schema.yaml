@@ -149,6 +149,7 @@ properties:
           gain: {enum: [frequency, shallow], default: frequency, description: "omega/m1(kd) (exact for the paddle's frequency) or sqrt(g/d) (8.8)"}
           drift_periods: {type: number, exclusiveMinimum: 0, default: 4.0, description: "drift correction time constant, periods"}
           limit_acceleration: {type: number, exclusiveMinimum: 0, default: 2.0, description: "limit on the correction's acceleration, times the theoretical maximum (8.11)"}
+          filter_time: {type: number, minimum: 0, maximum: 10, description: "time constant of a first-order low-pass filter on eta_R before the gain, s (off unless given; not in method.md: it keeps the gauge's particle-scale jitter out of the paddle)"}
   damping:
     type: object
     additionalProperties: false
