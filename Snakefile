@@ -17,7 +17,7 @@ include: "workflow/rules/benchmark.smk"
 
 rule all:
     input:
-        expand("results/{profile}/cases/{case}/run.nc", profile=PROFILE, case=config["engine_cases"]),
+        expand("results/{profile}/cases/{case}/run.nc", profile=PROFILE, case=list(config["engine_cases"])),
         *([f"results/{PROFILE}/tables/dam_break_front.csv", f"results/{PROFILE}/figures/fig_dam_break_front.png"]
           if "dam_break" in config["engine_cases"] else []),
         *([f"results/{PROFILE}/tables/still_water_hydrostatics.csv"] if "still_water" in config["engine_cases"] else []),

@@ -20,8 +20,16 @@ profiles:
 # side by side finish its 24 runs sooner.
 run_threads: {paper: 2, quick: 2, smoke: 1}
 
-# engine validation cases (config/cases/<name>.yaml)
-engine_cases: [still_water, dam_break]
+# engine validation cases (config/cases/<name>.yaml), each with scene overrides of its own
+engine_cases:
+  still_water:
+    # ASSUMPTION (the paper starts from the lattice and says nothing of a rest state): settle
+    # the fluid for 4 s, velocities damped, before t = 0.  From the plain lattice the bottom
+    # row slides into the bed's hollows at 1-2 s and peaks at 2.2 % of sqrt(g d) (README,
+    # engine notes); relaxed, 1.1 %.  The base scene, which tests and benchmarks build on,
+    # and the wave cases keep the paper's lattice start.
+    numerics: {relaxation_time: 4.0}
+  dam_break: {}
 # the dam break's surge front against this experiment (table and figure of the engine case)
 dam_break:
   reference: config/reference/dambreak_front_koshizuka_oka_1996.txt

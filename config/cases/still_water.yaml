@@ -14,11 +14,6 @@ numerics:
   alpha: 0.01      # method.md Decisions: 0.01 for waves
   cfl: 0.2         # assumption (DualSPHysics default)
   integrator: verlet
-  relaxation_time: 4.0  # s, ASSUMPTION (the paper starts from the lattice and says nothing of a
-                        # rest state): settle the fluid, velocities damped, before t = 0.  From the
-                        # plain lattice the bottom row slides into the bed's hollows at 1-2 s and
-                        # peaks at 2.2 % of sqrt(g d) (README, engine notes); relaxed, 1.1 %.  The
-                        # wave cases keep the paper's lattice start.
 run:
   duration: 5.0    # s
 output:

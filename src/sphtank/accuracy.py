@@ -34,6 +34,7 @@ import xarray as xr
 
 from . import config, simulation
 from .analysis.harmonics import harmonic
+from .analysis.still_water import hydrostatic_error
 from .theory import linear_waves, radiation
 
 CASES = Path(__file__).resolve().parents[2] / "config" / "cases"
@@ -48,14 +49,6 @@ PADDLE_X = 0.2
 # case 1's probes below the still water level (P1 and P9 sit at it, dry in troughs and are
 # not comparable with linear theory)
 FIXED_BOX_PROBES = ("P2", "P3", "P4", "P5", "P6", "P7", "P8")
-
-
-def _still_water(overrides):
-    """still_water.yaml with overrides, from the lattice start of every wave case (the file's
-    relaxation before t = 0 left out, so the scenes are those the benchmark was built on)."""
-    doc = config.load(CASES / "still_water.yaml").raw
-    doc["numerics"].pop("relaxation_time", None)
-    return config.from_dict(config.merge(doc, overrides))
 
 
 def choice_tag(choice: dict) -> str:
@@ -102,7 +95,7 @@ def scene_for(run):
     num = _numerics(dx, choice)
     out = {"snapshot_times": []}
     if metric == "hydrostatic":
-        return _still_water({
+        return config.load(CASES / "still_water.yaml", {
             "tank": {"length": 2.0}, "numerics": num, "run": {"duration": 1.0 if run["short"] else 3.0},
             "output": {**out, "every": 0.005},
             "probes": [{"name": "p_0.1", "x": 1.0, "y": 0.1}, {"name": "p_0.3", "x": 1.0, "y": 0.3}],
@@ -126,18 +119,15 @@ def scene_for(run):
     if metric == "heave_decay":
         box = {"name": "box", "center": [3.0, 0.60], "width": 0.40, "height": 0.15, "motion": "free",
                "density": 700.0}
-        return _still_water({
+        return config.load(CASES / "still_water.yaml", {
             "tank": {"length": 6.0}, "numerics": num, "run": {"duration": 2.2},
             "output": {**out, "every": 0.01}, "probes": [], "gauges": [], "bodies": [box]})
     raise ValueError(f"metric {metric!r}: must be one of {METRICS}")
 
 
 def _hydrostatic_error(run_ds, short):
-    last = run_ds.time >= run_ds.time[-1] - (0.5 if short else 1.0)
-    errs = {}
-    for name, y in (("p_0.1", 0.1), ("p_0.3", 0.3)):
-        mean = float(run_ds.pressure.sel(probe=name).where(last, drop=True).mean())
-        errs[name] = mean / (RHO0 * G * (DEPTH - y)) - 1.0
+    errs = {name: hydrostatic_error(run_ds, name, 0.5 if short else 1.0, RHO0, G, DEPTH)
+            for name in ("p_0.1", "p_0.3")}
     return max(abs(v) for v in errs.values()), {"p_0.1_error": errs["p_0.1"], "p_0.3_error": errs["p_0.3"]}
 
 

@@ -31,7 +31,6 @@ def _tank(**over):
 
 def _still(length, duration, **over):
     doc = copy.deepcopy(config.load(CASES / "still_water.yaml").raw)
-    doc["numerics"].pop("relaxation_time", None)  # from the lattice start, as the wave cases
     doc = config.merge(doc, {"tank": {"length": length}, "numerics": {"dx": DX}, "run": {"duration": duration},
                              "output": {"every": 0.1, "snapshot_times": []}, "probes": [],
                              "gauges": [{"name": "G", "x": 0.5 * length}]})

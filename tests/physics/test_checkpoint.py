@@ -19,7 +19,7 @@ def _scene_file(tmp_path, load_case, moored=False):
     if moored:  # case 2's free body on its two lines: the body's state is checkpointed too
         case2 = load_case("peng2013").raw
         extra = {"bodies": case2["bodies"], "moorings": case2["moorings"]}
-    scene = load_case("still_water", numerics={"dx": 0.04, "relaxation_time": 0.0}, run={"duration": 3.0},
+    scene = load_case("still_water", numerics={"dx": 0.04}, run={"duration": 3.0},
                       output={"every": 0.02, "snapshot_times": [1.0, 3.0], "checkpoint_every": 0.25}, **extra)
     path = tmp_path / "scene.yaml"
     path.write_text(yaml.safe_dump(scene.raw))

@@ -11,7 +11,7 @@ from sphtank.model import Model
 
 
 def _scene(load_case, **over):
-    base = {"numerics": {"dx": 0.04, "relaxation_time": 0.0}, "output": {"snapshot_times": []}}
+    base = {"numerics": {"dx": 0.04}, "output": {"snapshot_times": []}}
     return config.replace(load_case("still_water"), **config.merge(base, over))
 
 

@@ -15,7 +15,7 @@ def boxes(tmp_path_factory):
     from conftest import CASES
 
     scene = config.load(CASES / "still_water.yaml", {
-        "numerics": {"dx": 0.02, "relaxation_time": 0.0}, "run": {"duration": 2.0}, "output": {"snapshot_times": []},
+        "numerics": {"dx": 0.02}, "run": {"duration": 2.0}, "output": {"snapshot_times": []},
         "bodies": [{"name": "piercing", "center": [3.5, 0.6], "width": 0.63, "height": 0.15},
                    {"name": "submerged", "center": [5.5, 0.4], "width": 0.4, "height": 0.15}]})
     out = tmp_path_factory.mktemp("boxes")

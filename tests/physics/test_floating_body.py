@@ -18,7 +18,7 @@ RHO0, G, DEPTH, DX = 1000.0, 9.81, 0.6, 0.02
 
 def _run(tmp, length, duration, bodies, moorings=(), numerics=None, every=0.02):
     scene = config.load(CASES / "still_water.yaml", {
-        "tank": {"length": length}, "numerics": {"dx": DX, "relaxation_time": 0.0, **(numerics or {})},
+        "tank": {"length": length}, "numerics": {"dx": DX, **(numerics or {})},
         "run": {"duration": duration}, "output": {"snapshot_times": [], "every": every},
         "probes": [], "gauges": [], "bodies": list(bodies), "moorings": list(moorings)})
     simulation.from_scene(scene, tmp).run()

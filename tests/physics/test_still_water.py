@@ -20,18 +20,28 @@ def _run_still_water(out, numerics, duration, snapshot_times):
             xr.open_dataset(out / "fields.nc", engine="netcdf4"))
 
 
+def _workflow_numerics():
+    """The numerics the workflow adds to the still-water case (config.yaml engine_cases)."""
+    import yaml
+    from conftest import ROOT
+
+    own = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["engine_cases"]["still_water"]
+    return (own or {}).get("numerics", {})
+
+
 @pytest.fixture(scope="module")
 def still_water(tmp_path_factory):
-    # the case as configured: 4 s of relaxation before t = 0 (still_water.yaml), then 5 s
-    return _run_still_water(tmp_path_factory.mktemp("still_water"), {"dx": 0.02}, 5.0, [0.0, 5.0])
+    # the case as the workflow runs it: 4 s of relaxation before t = 0 (config.yaml
+    # engine_cases), then 5 s
+    return _run_still_water(tmp_path_factory.mktemp("still_water"), {**_workflow_numerics(), "dx": 0.02},
+                            5.0, [0.0, 5.0])
 
 
 @pytest.fixture(scope="module")
 def lattice_start(tmp_path_factory):
     # the plain lattice start of every wave case (the paper's): 2 s, the bottom row's slip
     # runs over 1.0-1.8 s
-    return _run_still_water(tmp_path_factory.mktemp("lattice_start"), {"dx": 0.02, "relaxation_time": 0.0},
-                            2.0, [0.0])
+    return _run_still_water(tmp_path_factory.mktemp("lattice_start"), {"dx": 0.02}, 2.0, [0.0])
 
 
 def _mean_last_second(run, probe):
@@ -79,7 +89,7 @@ def _peak_speed_after_1s(run):
 
 
 def test_peak_speed_below_2pct_of_shallow_water_speed_after_1s(still_water):
-    # Measured 0.027 m/s = 1.1 % of sqrt(g d) after the relaxation of still_water.yaml
+    # Measured 0.027 m/s = 1.1 % of sqrt(g d) after the workflow's relaxation (config.yaml)
     _, run, _ = still_water
     assert _peak_speed_after_1s(run) < 0.02 * np.sqrt(G * DEPTH)
 
@@ -105,7 +115,7 @@ def test_lattice_start_peak_speed_below_2_5pct_after_1s(lattice_start):
 
 
 @pytest.mark.xfail(strict=True, reason="measured 0.054 m/s = 2.2 % of sqrt(g d) from the plain lattice: "
-                                       "the bottom-row slip, which still_water.yaml's relaxation removes")
+                                       "the bottom-row slip, which the workflow's relaxation removes")
 def test_lattice_start_peak_speed_below_2pct_after_1s(lattice_start):
     _, run, _ = lattice_start
     assert _peak_speed_after_1s(run) < 0.02 * np.sqrt(G * DEPTH)
@@ -157,8 +167,7 @@ def test_still_water_holds_with_a_wide_kernel(tmp_path, h_over_dx):
     # water sank through it at 0.16 s; with the layers its support needs it holds
     # (measured over 2 s at dx = 0.04: p at 0.1 and 0.3 m +0.3 and +0.7 % at h = 2 dx,
     # peak speed after 1 s 0.5 % (2 dx) and 1.3 % (2.5 dx) of sqrt(g d))
-    _, run, fields = _run_still_water(tmp_path, {"dx": 0.04, "h_over_dx": h_over_dx, "relaxation_time": 0.0},
-                                      2.0, [2.0])
+    _, run, fields = _run_still_water(tmp_path, {"dx": 0.04, "h_over_dx": h_over_dx}, 2.0, [2.0])
     assert float(fields.y.where(fields.kind == 0).min()) > -0.02
     for probe, y in (("p_0.1", 0.1), ("p_0.3", 0.3)):
         assert abs(_mean_last_second(run, probe) / (RHO0 * G * (DEPTH - y)) - 1.0) < 0.02

@@ -38,10 +38,11 @@ STUDY_BASE_DOC = _yaml.safe_load(Path(STUDY_BASE).read_text()) if STUDY else Non
 
 
 def case_overrides(w):
-    """Scene overrides of a case: the study's layout for a study case, then the profile's."""
+    """Scene overrides of a case: the study's layout for a study case (an engine case's own
+    from config engine_cases), then the profile's."""
     profile = config["profiles"][w.profile]
     if w.case not in STUDY_CASES:
-        return profile
+        return _merge(config["engine_cases"].get(w.case) or {}, profile)
     base = STUDY_BASE_DOC
     dx = profile.get("numerics", {}).get("dx")
     case = STUDY_CASES[w.case]

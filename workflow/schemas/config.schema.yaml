@@ -17,9 +17,9 @@ properties:
     description: numba threads of each run job per profile (default 2)
     additionalProperties: {type: integer, minimum: 1}
   engine_cases:
-    type: array
-    items: {type: string}
-    description: scene names under config/cases/ run by the engine checks
+    type: object
+    additionalProperties: {type: [object, "null"]}
+    description: scene names under config/cases/ run by the engine checks, each with scene overrides of its own (applied before the profile's)
   waves:
     type: object
     description: waves to calibrate, name -> {period (s), height (m)}

@@ -14,17 +14,22 @@ AVERAGE_S = 1.0  # s: pressures averaged over the last second (the column rings 
 LEVEL_S = 0.5  # s: the mean free surface over the last half second, bound dx / 2
 
 
+def hydrostatic_error(run, probe, window_s, rho0, g, depth) -> float:
+    """p / (rho0 g (d - y)) - 1 at a probe, p averaged over the run's last window_s seconds."""
+    y = float(run.probe_y.sel(probe=probe))
+    p = float(run.pressure.sel(probe=probe).where(run.time >= run.time[-1] - window_s, drop=True).mean())
+    return p / (rho0 * g * (depth - y)) - 1.0
+
+
 def checks(run, scene) -> pd.DataFrame:
     """One row per check: check, sph, bound, unit, within (sph and bound in the same unit;
     pressures and speed in % of their reference)."""
     rho0, g, d = scene.fluid.reference_density, scene.fluid.gravity, scene.water.depth
     t = run.time
     rows = []
-    last = t >= t[-1] - AVERAGE_S
     for name in run.probe.values:
         y = float(run.probe_y.sel(probe=name))
-        p = float(run.pressure.sel(probe=name).where(last, drop=True).mean())
-        err = 100.0 * (p / (rho0 * g * (d - y)) - 1.0)
+        err = 100.0 * hydrostatic_error(run, name, AVERAGE_S, rho0, g, d)
         rows.append({"check": f"pressure at {name} (y = {y:g} m), last {AVERAGE_S:g} s, vs rho0 g (d - y)",
                      "sph": err, "bound": 100.0 * PRESSURE_BOUND, "unit": "%", "within": abs(err) < 100 * PRESSURE_BOUND})
     after = run.max_speed.where(t >= SETTLE_S, drop=True)
