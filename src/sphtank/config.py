@@ -107,6 +107,7 @@ class Output:
     snapshot_times: tuple[float, ...]  # particle snapshot times, s
     progress_every: float  # percent between log lines
     checkpoint_every: float = 2.0  # simulated time between checkpoints, s (0 = none)
+    probe_correction: str = "none"  # none | hydrostatic (kernels.interpolate.probe_pressure)
 
 
 @dataclass(frozen=True)
@@ -651,7 +652,8 @@ def from_dict(doc: dict) -> Scene:
         numerics=Numerics(**{**num, "boundary_correction": BoundaryCorrection(**num["boundary_correction"])}),
         run=Run(duration=d["run"]["duration"], max_steps=d["run"].get("max_steps")),
         output=Output(every=out["every"], snapshot_times=tuple(sorted(times)),
-                      progress_every=out["progress_every"], checkpoint_every=out["checkpoint_every"]),
+                      progress_every=out["progress_every"], checkpoint_every=out["checkpoint_every"],
+                      probe_correction=out.get("probe_correction", "none")),
         probes=tuple(Probe(**p) for p in derived["probes"]),
         gauges=tuple(Gauge(**g) for g in d["gauges"]),
         wavemaker=Wavemaker(**{"stroke": None, "motion_file": None, "wave_height": None,

@@ -93,6 +93,7 @@ class TimeSeriesWriter:
         self._eta = np.zeros(len(self.gauges))
         self._pp = np.zeros(len(self.probes))
         self._pw = np.zeros(len(self.probes))
+        self._g_corr = -model.k.gy if sc.output.probe_correction == "hydrostatic" else 0.0
         self.bodies = sc.bodies
         self._bxc = np.array([b.center[0] for b in self.bodies], dtype=float)
         self._byc = np.array([b.center[1] for b in self.bodies], dtype=float)
@@ -115,7 +116,7 @@ class TimeSeriesWriter:
                               k, k.span, m.bounds[3], self._eta)
         if self.probes:
             probe_pressure(self.px, self.py, p.x, p.y, p.rho, p.mass, m.pressure, p.kind,
-                           m.cell_start, k, k.span, self._pp, self._pw)
+                           m.cell_start, k, k.span, self._g_corr, self._pp, self._pw)
         nb = len(self.bodies)
         motion = np.zeros((nb, 3))
         velocity = np.zeros((nb, 3))
@@ -198,7 +199,8 @@ class TimeSeriesWriter:
                 "elevation": (("time", "gauge"), elev,
                               {"units": "m", "long_name": "free-surface elevation above still water level"}),
                 "pressure": (("time", "probe"), pres,
-                             {"units": "Pa", "long_name": "gauge pressure, fluid-only Shepard interpolation"}),
+                             {"units": "Pa", "long_name": "gauge pressure, fluid-only Shepard interpolation"
+                              + (" with the hydrostatic correction (method.md 5.3)" if self._g_corr else "")}),
                 "coverage": (("time", "probe"), cov,
                              {"units": "1", "long_name": "fluid kernel coverage sum V_j W at the probe (1 wet, 0 dry)"}),
                 "step": ("time", np.array(r["step"], dtype=np.int64), {"units": "1", "long_name": "step number"}),

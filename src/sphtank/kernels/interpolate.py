@@ -11,8 +11,9 @@ from .rates import FLUID
 
 
 @njit(cache=True)
-def _fluid_sums(px, py, x, y, rho, mass, p, kind, cell_start, k, span):
-    """sum_F V_j W, sum_F p_j V_j W over fluid j around the point (px, py)."""
+def _fluid_sums(px, py, x, y, rho, mass, p, kind, cell_start, k, span, g_corr):
+    """sum_F V_j W and sum_F (p_j + rho_j g_corr (y_j - py)) V_j W over fluid j around the
+    point (px, py); g_corr = 0 gives the plain sum_F p_j V_j W."""
     cix, ciy = cell_xy(px, py, k.x0, k.y0, k.inv_s, k.ncx, k.ncy)
     sw = 0.0
     spw = 0.0
@@ -31,19 +32,28 @@ def _fluid_sums(px, py, x, y, rho, mass, p, kind, cell_start, k, span):
             t = 1.0 - 0.5 * q
             vw = k.ad * t * t * t * t * (2.0 * q + 1.0) * mass[j] / rho[j]
             sw += vw
-            spw += p[j] * vw
+            spw += (p[j] + rho[j] * g_corr * (y[j] - py)) * vw
     return sw, spw
 
 
 @njit(cache=True)
-def probe_pressure(px, py, x, y, rho, mass, p, kind, cell_start, k, span, out_p, out_w):
-    """Fluid-only Shepard pressure p(x) = sum_F p_j V_j W / sum_F V_j W at each probe.
+def probe_pressure(px, py, x, y, rho, mass, p, kind, cell_start, k, span, g_corr, out_p, out_w):
+    """Fluid-only Shepard pressure at each probe:
+
+        p(x) = sum_F (p_j + rho_j g_corr (y_j - y)) V_j W / sum_F V_j W
+
+    g_corr = 0: the plain Shepard average.  g_corr = |g| (`output.probe_correction:
+    hydrostatic`): method.md (5.3) at a point at rest, each neighbour's pressure carried to
+    the probe's height along the hydrostatic gradient, as the boundary density correction
+    does for a wall particle.  A probe on a wall or near the free surface sees neighbours
+    on one side only; their mean height then differs from the probe's, by an amount that
+    moves with the surface, and the plain average reads the pressure at that mean height.
 
     out_w is the kernel coverage sum_F V_j W (about 1 in the fluid interior, about 0.5 on
     a wall or the free surface, 0 dry).  A probe with coverage below 0.1 is dry: p = 0.
     """
     for m in range(px.shape[0]):
-        sw, spw = _fluid_sums(px[m], py[m], x, y, rho, mass, p, kind, cell_start, k, span)
+        sw, spw = _fluid_sums(px[m], py[m], x, y, rho, mass, p, kind, cell_start, k, span, g_corr)
         out_w[m] = sw
         out_p[m] = spw / sw if sw >= 0.1 else 0.0
 
@@ -69,7 +79,7 @@ def surface_elevation(gx, x, y, rho, mass, p, kind, cell_start, k, span, y_top, 
         found = False
         while yl > k.y0:
             yl = yu - step
-            sw, _ = _fluid_sums(xg, yl, x, y, rho, mass, p, kind, cell_start, k, span)
+            sw, _ = _fluid_sums(xg, yl, x, y, rho, mass, p, kind, cell_start, k, span, 0.0)
             if sw >= 0.5:
                 found = True
                 break
@@ -78,7 +88,7 @@ def surface_elevation(gx, x, y, rho, mass, p, kind, cell_start, k, span, y_top, 
             continue
         for _ in range(30):
             ym = 0.5 * (yl + yu)
-            sw, _ = _fluid_sums(xg, ym, x, y, rho, mass, p, kind, cell_start, k, span)
+            sw, _ = _fluid_sums(xg, ym, x, y, rho, mass, p, kind, cell_start, k, span, 0.0)
             if sw >= 0.5:
                 yl = ym
             else:

@@ -122,6 +122,12 @@ properties:
                          description: "simulated time between checkpoints of `sphtank run`, s (0 = none); a rerun resumes from the last"}
       progress_every: {type: number, exclusiveMinimum: 0, maximum: 50, default: 5,
                        description: "log a progress line every this many percent"}
+      probe_correction:
+        enum: [none, hydrostatic]
+        description: >-
+          pressure probes: none (absent: none), the plain fluid-only Shepard average;
+          hydrostatic, each neighbour's pressure carried to the probe's height first
+          (method.md 5.3 at a point; kernels.interpolate.probe_pressure)
   wavemaker:
     type: object
     additionalProperties: false
