@@ -106,3 +106,30 @@ def test_face_gauges_the_run_lacks_are_an_error(load_case):
         compare(run, scene, window=(2.0, 14.0), face_gauges=FACE + ("F9",))
     with pytest.raises(ValueError, match="three or more"):
         compare(run, scene, window=(2.0, 14.0), face_gauges=FACE[:2])
+
+
+def test_theory_for_the_incident_at_the_face_when_the_wave_weakens_on_its_way(load_case):
+    """U1-U3 see an incident wave of amplitude a; the box meets one 5 % weaker (the SPH waves
+    lose amplitude as they travel).  Normalised by the U1-U2 incident the probes and K_T read
+    0.95 of theory; by the incident the face fit finds (near-field bias taken off with the
+    theory's own surface through the same fit) they read the theory exactly."""
+    scene = load_case("fixed_box", numerics={"dx": 0.005})
+    body, d = scene.bodies[0], scene.water.depth
+    a, T, f = 0.018, 1.0, 0.95
+    th = mei_black.solve(d, body.width, T, draft=0.075, n_modes=80, amplitude=a)
+    weak = mei_black.solve(d, body.width, T, draft=0.075, n_modes=80, amplitude=f * a)
+    xc = body.center[0]
+    run = _synthetic_run(scene, weak, f * a,
+                         lambda x, t: (weak.free_surface(x - xc) * np.exp(-1j * weak.omega * t)).real)
+    upstream = _synthetic_run(scene, th, a)
+    run["elevation"].loc[{"gauge": ["U1", "U2", "U3"]}] = upstream.elevation.sel(gauge=["U1", "U2", "U3"])
+    table, waves = compare(run, scene, window=(2.0, 14.0), face_gauges=FACE, face_decay=0.0)
+    np.testing.assert_allclose(table.ratio, f, atol=1e-6)
+    np.testing.assert_allclose(table.ratio_face_incident, 1.0, atol=1e-6)
+    assert abs(waves["incident_amplitude_at_face_m"] - f * a) < 1e-9
+    assert abs(waves["K_T_sph"] - f * th.K_T) < 1e-6
+    assert abs(waves["K_T_sph_at_faces"] - th.K_T) < 1e-6
+    # with no face gauges there is no face incident: the face columns equal the upstream ones
+    table0, waves0 = compare(run, scene, window=(2.0, 14.0))
+    np.testing.assert_allclose(table0.ratio_face_incident, table0.ratio)
+    assert np.isnan(waves0["K_T_sph_at_faces"]) and np.isnan(waves0["incident_amplitude_at_face_m"])

@@ -49,6 +49,11 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
     theory = mei_black.solve(depth, x1 - x0, T, draft=depth - y0, n_modes=n_modes, rho=rho, g=g,
                              amplitude=a_i)
     face = _face_reflection(run, theory, t, window, face_gauges, face_decay, two.wavenumber, x0, x1, T)
+    # the incident wave that reaches the face, for the same fit as the theory's (scale = 1
+    # with no face gauges): theory scaled by it compares the body's response to the wave
+    # it meets, where the SPH waves have lost 4-6 % of their amplitude since U1-U2
+    scale = face.pop("_incident_scale")
+    x_t = float(run.gauge_x.sel(gauge=downstream))
     omega = 2.0 * np.pi / T
     k = two.wavenumber
     t_ref = (k * 0.5 * (x0 + x1) + two.incident_phase) / omega  # incident crest at the (represented) box centre
@@ -66,7 +71,8 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
                                                  drop=True).values
         rows.append({"probe": str(name), "x_rel_m": xt / sx, "y_rel_m": yt * body.height / (y1 - y0),
                      "sph_amplitude_Pa": fit.amplitude[0], "theory_amplitude_Pa": abs(p_hat),
-                     "ratio": fit.amplitude[0] / abs(p_hat), "phase_error_rad": dphi,
+                     "ratio": fit.amplitude[0] / abs(p_hat),
+                     "ratio_face_incident": fit.amplitude[0] / (scale * abs(p_hat)), "phase_error_rad": dphi,
                      "second_harmonic_Pa": fit.amplitude[1],
                      "dry_fraction": float(np.mean(cov < 0.1))})
     waves = {
@@ -75,6 +81,10 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
         "K_R_sph_three_gauge": three.reflection_coefficient if three else np.nan,
         **face,
         "K_T_sph": trans.amplitude[0] / a_i, "K_R_theory": theory.K_R, "K_T_theory": theory.K_T,
+        # transmitted wave at the leeward face (the assumed decay undone over x1 -> T1)
+        # over the incident at the seaward face; NaN with no face gauges
+        "K_T_sph_at_faces": (trans.amplitude[0] * np.exp(face_decay * (x_t - x1)) / (scale * a_i)
+                             if face["face_gauge_count"] else np.nan),
         "spacing_warning": two.warning, "window_s": tuple(window),
         "represented_width_m": x1 - x0, "represented_draft_m": depth - y0,
     }
@@ -85,7 +95,8 @@ def _face_reflection(run, theory, t, window, names, decay, k, x0, x1, period):
     """K_R at the seaward face x0 from the gauges names (see compare); NaN when none are asked
     for, an error when the run lacks one of them."""
     out = {"K_R_sph_at_face": np.nan, "K_R_sph_at_face_no_decay": np.nan, "K_R_theory_at_face": np.nan,
-           "face_decay_per_m": float(decay), "face_gauges_m": (np.nan, np.nan), "face_gauge_count": 0}
+           "incident_amplitude_at_face_m": np.nan, "face_decay_per_m": float(decay),
+           "face_gauges_m": (np.nan, np.nan), "face_gauge_count": 0, "_incident_scale": 1.0}
     if not names:
         return out
     have = list(map(str, run.gauge.values))
@@ -97,9 +108,15 @@ def _face_reflection(run, theory, t, window, names, decay, k, x0, x1, period):
     xs = np.array([float(run.gauge_x.sel(gauge=n)) for n in names])
     z = first_harmonic_amplitudes(t, [run.elevation.sel(gauge=n).values for n in names], period, window)
     z_theory = theory.free_surface(xs - 0.5 * (x0 + x1))
-    out.update({"K_R_sph_at_face": separate_decaying(z, xs, k, decay, x0).reflection_coefficient,
+    sph = separate_decaying(z, xs, k, decay, x0)
+    th = separate_decaying(z_theory, xs, k, 0.0, x0)
+    out.update({"K_R_sph_at_face": sph.reflection_coefficient,
                 "K_R_sph_at_face_no_decay": separate_decaying(z, xs, k, 0.0, x0).reflection_coefficient,
-                "K_R_theory_at_face": separate_decaying(z_theory, xs, k, 0.0, x0).reflection_coefficient,
+                "K_R_theory_at_face": th.reflection_coefficient,
+                # the SPH incident at the face, corrected by the fit's bias on the theory's own
+                # surface (its evanescent modes): theory.amplitude * sph / th
+                "incident_amplitude_at_face_m": theory.amplitude * sph.incident_amplitude / th.incident_amplitude,
+                "_incident_scale": sph.incident_amplitude / th.incident_amplitude,
                 "face_gauges_m": (float(xs.min()), float(xs.max())), "face_gauge_count": len(names)})
     return out
 
@@ -113,16 +130,18 @@ def clip_window(window, t_end, period):
     return (window[0], min(window[1], t_end))
 
 
-def theory_series(run, scene, window, t):
+def theory_series(run, scene, window, t, face_gauges=(), face_decay=0.0):
     """Linear dynamic pressure series at each probe (Pa, rows = probes) in the run's time,
-    for the incident amplitude and phase that compare() finds."""
-    _, waves = compare(run, scene, window)
+    for the incident amplitude and phase that compare() finds: the incident at the seaward
+    face where face gauges are given, else the one separated at U1-U2."""
+    _, waves = compare(run, scene, window, face_gauges=face_gauges, face_decay=face_decay)
+    amplitude = (waves["incident_amplitude_at_face_m"] if face_gauges else waves["amplitude_m"])
     body = scene.bodies[0]
     depth = scene.water.depth
     x0, x1, y0, _ = represented_bounds(scene, 0)
     th = mei_black.solve(depth, x1 - x0, scene.wavemaker.wave_period, draft=depth - y0, n_modes=80,
                          rho=scene.fluid.reference_density, g=scene.fluid.gravity,
-                         amplitude=waves["amplitude_m"])
+                         amplitude=amplitude)
     to_theory = _theory_coordinates(scene)
     out = []
     for name, px, py in zip(run.probe.values, run.probe_x.values, run.probe_y.values):

@@ -16,7 +16,8 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path, face_gauges=(), fa
     face_decay: see analysis.fixed_box.compare)."""
     window = clip_window(window, float(run.time[-1]), scene.wavemaker.wave_period)
     table, waves = compare(run, scene, window, face_gauges=face_gauges, face_decay=face_decay)
-    table = table.assign(error_pct=100.0 * (table.ratio - 1.0))
+    table = table.assign(error_pct=100.0 * (table.ratio - 1.0),
+                         error_face_incident_pct=100.0 * (table.ratio_face_incident - 1.0))
     lo, hi = waves["face_gauges_m"]
     span = (f"{waves['face_gauge_count']} gauges {lo:.2f}-{hi:.2f} m" if np.isfinite(lo)
             else "no face gauges in this run")
@@ -28,10 +29,16 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path, face_gauges=(), fa
         {"quantity": f"K_R at the seaward face ({span}, decay {100 * waves['face_decay_per_m']:.1f} %/m)",
          "sph": waves["K_R_sph_at_face"], "theory": waves["K_R_theory_at_face"]},
         {"quantity": "K_T (T1 / incident)", "sph": waves["K_T_sph"], "theory": waves["K_T_theory"]},
+        {"quantity": f"K_T at the faces (T1 at the leeward face / incident at the seaward face, decay "
+                     f"{100 * waves['face_decay_per_m']:.1f} %/m)",
+         "sph": waves["K_T_sph_at_faces"], "theory": waves["K_T_theory"]},
     ])
     waves_rows["difference"] = waves_rows.sph - waves_rows.theory
     src = source_line(run, f"steady window {window[0]:g}-{window[1]:g} s; incident H "
-                      f"{100 * waves['incident_height_m']:.2f} cm; theory for the represented box "
+                      f"{100 * waves['incident_height_m']:.2f} cm (U1-U2), "
+                      f"{200 * waves['incident_amplitude_at_face_m']:.2f} cm at the seaward face; "
+                      f"probes {'with' if scene.output.probe_correction == 'hydrostatic' else 'without'} "
+                      "the hydrostatic correction; theory for the represented box "
                       f"{waves['represented_width_m']:.3f} m wide, draft {waves['represented_draft_m']:.3f} m")
     csv = f"# {src}\n" + provenance_comment(run.attrs) + \
         table.to_csv(index=False, float_format="%.4g") + "\n" + \
@@ -39,7 +46,11 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path, face_gauges=(), fa
     write_text(csv, csv_path)
     md = (f"# Validation case 1: fixed box, dynamic pressure against Mei & Black\n\n_{src}_\n\n"
           "The paper gives this comparison only as graphs (Fig. 3); the theory column is the linear "
-          "solution (theory/mei_black.py, 80 modes) for the incident wave the SPH tank delivers. "
+          "solution (theory/mei_black.py, 80 modes) for the incident wave the SPH tank delivers: "
+          "`ratio` for the incident separated at U1-U2 (0.8-1.2 m upstream of the face), "
+          "`ratio_face_incident` for the incident that reaches the seaward face (the face rows' fit "
+          "below, with the decay; the theory's surface through the same fit corrects its near-field "
+          "bias), which is the wave the box responds to. "
           "Probes 1 and 9 sit at the still water level and dry in troughs (dry fraction column): "
           "their first harmonic is not comparable with linear theory. U1-U3 sit 0.5-1.2 m upstream "
           "of the box, and the SPH waves lose amplitude as they travel, so the reflection they "
@@ -48,7 +59,9 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path, face_gauges=(), fa
           "(analysis.reflection.separate_decaying), with no decay and with the empty tank's decay "
           "(config fixed_box.face_decay_per_m, an assumption measured here), and refer K_R to the "
           "face; their theory column is Mei & Black's surface at the same gauges put through the "
-          "same fit, so that the evanescent modes near the box bias both alike.\n\n"
+          "same fit, so that the evanescent modes near the box bias both alike. 'K_T at the faces' "
+          "refers T1's wave back to the leeward face with the same decay and divides it by that "
+          "incident.\n\n"
           + table.round(3).to_markdown(index=False) + "\n\n" + waves_rows.round(3).to_markdown(index=False) + "\n")
     md += provenance_details(provenance_comment(run.attrs, prefix="").splitlines(), code=True)
     write_text(md, md_path)

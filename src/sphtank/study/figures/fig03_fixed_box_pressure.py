@@ -21,7 +21,8 @@ def make(run, scene, window, path, face_gauges=(), face_decay=0.0):
     sel = (t >= window[0]) & (t <= window[1])
     fig, axes = plt.subplots(3, 3, figsize=(11, 7.5), sharex=True)
     rho, g, d = scene.fluid.reference_density, scene.fluid.gravity, scene.water.depth
-    series = theory_series(run, scene, window, t[sel])
+    series = theory_series(run, scene, window, t[sel], face_gauges=face_gauges, face_decay=face_decay)
+    at_face = np.isfinite(waves["incident_amplitude_at_face_m"])
     for ax, (i, row), th in zip(axes.ravel(), table.iterrows(), series):
         name = row["probe"]
         py = float(run.probe_y.sel(probe=name))
@@ -36,8 +37,9 @@ def make(run, scene, window, path, face_gauges=(), face_decay=0.0):
         except ValueError:  # too few valid samples for the fit (a probe dry most of the window)
             pass
         ax.plot(t[sel], th, lw=1.0, ls="--", color="C1", label="Mei & Black (linear)")
+        ratio = row["ratio_face_incident"] if at_face else row["ratio"]
         ax.set_title(f"{name} ({row['x_rel_m']:+.3f}, {row['y_rel_m']:+.3f}) m: "
-                     f"ratio {row['ratio']:.2f}", fontsize=9)
+                     f"ratio {ratio:.2f}", fontsize=9)
         ax.grid(alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("t (s)")
@@ -47,10 +49,12 @@ def make(run, scene, window, path, face_gauges=(), face_decay=0.0):
     title = (f"Fixed box: K_R U1-U2 {waves['K_R_sph_two_point']:.3f} (theory {waves['K_R_theory']:.3f}); "
              f"K_T {waves['K_T_sph']:.3f} (theory {waves['K_T_theory']:.3f}); "
              f"incident H {waves['incident_height_m'] * 100:.2f} cm")
-    if np.isfinite(waves["K_R_sph_at_face"]):
+    if at_face:
         title += (f"\nK_R at the seaward face {waves['K_R_sph_at_face']:.3f} (face gauges, decay "
                   f"{100 * waves['face_decay_per_m']:.1f} %/m) against {waves['K_R_theory_at_face']:.3f} "
-                  "(Mei & Black through the same fit)")
+                  f"(Mei & Black through the same fit); K_T at the faces {waves['K_T_sph_at_faces']:.3f}; "
+                  f"theory and ratios for the incident H at the face, "
+                  f"{200 * waves['incident_amplitude_at_face_m']:.2f} cm")
     fig.suptitle(title, fontsize=10)
     footer(fig, source_line(run, f"window {window[0]:g}-{window[1]:g} s; paper: Ren et al., Fig. 3"))
     fig.tight_layout(rect=(0, 0.02, 1, 0.95))
