@@ -37,6 +37,11 @@ run:
 output:
   every: 0.01
   snapshot_times: []
+  probe_correction: hydrostatic  # each neighbour's pressure carried to the probe's height (method.md
+                                 # 5.3 at a point): P2 and P8, 0.038 m below the still water level,
+                                 # see the surface in troughs within their 2h; plain Shepard reads
+                                 # them at 0.83 and 0.87 of Mei & Black, corrected 0.94 and 0.90
+                                 # (dx = 0.02, same run; README, case 1)
 # Table 1 probes, on the box surface (coordinates relative to the box centre (2.515, 0.6));
 # fluid-only Shepard interpolation at the surface point, so a wet surface point has a
 # kernel coverage of about 1/2 and a dry one (probes 1 and 9 in troughs) reads 0.
