@@ -52,12 +52,12 @@ def make(run, scene, window, path, face_gauges=(), face_decay=0.0):
     if at_face:
         title += (f"\nK_R at the seaward face {waves['K_R_sph_at_face']:.3f} (face gauges, decay "
                   f"{100 * waves['face_decay_per_m']:.1f} %/m) against {waves['K_R_theory_at_face']:.3f} "
-                  f"(Mei & Black through the same fit); K_T at the faces {waves['K_T_sph_at_faces']:.3f}; "
-                  f"theory and ratios for the incident H at the face, "
-                  f"{200 * waves['incident_amplitude_at_face_m']:.2f} cm")
+                  "(Mei & Black through the same fit)"
+                  f"\nK_T at the faces {waves['K_T_sph_at_faces']:.3f}; theory and ratios for the incident "
+                  f"that reaches the seaward face, H = {200 * waves['incident_amplitude_at_face_m']:.2f} cm")
     fig.suptitle(title, fontsize=10)
     footer(fig, source_line(run, f"window {window[0]:g}-{window[1]:g} s; paper: Ren et al., Fig. 3"))
-    fig.tight_layout(rect=(0, 0.02, 1, 0.95))
+    fig.tight_layout(rect=(0, 0.02, 1, 0.93 if at_face else 0.95))
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return table, waves
