@@ -65,6 +65,7 @@ run:
 output:
   every: 0.01
   snapshot_times: []
+  probe_correction: hydrostatic
   checkpoint_every: 2.0
   progress_every: 5
 probes:
