@@ -2,8 +2,9 @@
 the linear solution of Mei & Black (theory.mei_black, method.md 10).
 
 The theory is evaluated for the incident amplitude the SPH tank actually delivers
-(separated from the upstream gauges), so that the comparison tests the structure's
-response, not the wavemaker.  Phases are compared through the incident wave's phase
+(separated from the upstream gauges U1-U2, and, where face gauges are given, also the
+one that reaches the seaward face), so that the comparison tests the structure's
+response, not the wavemaker or the waves' decay on their way.  Phases are compared through the incident wave's phase
 at the box centre: the theory's t = 0 is the instant the incident crest passes it.
 """
 from __future__ import annotations
@@ -31,7 +32,12 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
     again with no decay, and Mei & Black's surface at the same gauges goes through the same
     fit for the theory's value (its evanescent modes bias the fit as they bias the SPH
     field).  The SPH waves lose amplitude as they travel, so two gauges 0.8-1.2 m off the
-    face (U1-U2) report less than the face reflects; README, "the reflection gap".
+    face (U1-U2) report less than the face reflects; README, "the reflection gap".  The
+    same fit's incident at the face, divided by what the fit returns for the theory's own
+    surface, scales the theory for the probes' `ratio_face_incident` and for
+    `K_T_sph_at_faces` (T1's wave taken back to the leeward face with face_decay);
+    `incident_amplitude_at_face_m` is that incident.  With no face gauges these equal the
+    U1-U2 values (ratio) or are NaN.
     """
     wm, body = scene.wavemaker, scene.bodies[0]
     T, depth = wm.wave_period, scene.water.depth
