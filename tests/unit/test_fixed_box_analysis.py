@@ -133,3 +133,21 @@ def test_theory_for_the_incident_at_the_face_when_the_wave_weakens_on_its_way(lo
     table0, waves0 = compare(run, scene, window=(2.0, 14.0))
     np.testing.assert_allclose(table0.ratio_face_incident, table0.ratio)
     assert np.isnan(waves0["K_T_sph_at_faces"]) and np.isnan(waves0["incident_amplitude_at_face_m"])
+
+
+def test_table_gives_both_normalisations_and_no_face_numbers_without_face_gauges(load_case, tmp_path):
+    from sphtank.study.tables import fixed_box_pressure
+
+    scene = load_case("fixed_box", numerics={"dx": 0.005})
+    body, d = scene.bodies[0], scene.water.depth
+    th = mei_black.solve(d, body.width, 1.0, draft=0.075, n_modes=80, amplitude=0.018)
+    xc = body.center[0]
+    run = _synthetic_run(scene, th, 0.018, lambda x, t: (th.free_surface(x - xc) * np.exp(-1j * th.omega * t)).real)
+    md = tmp_path / "t.md"
+    table, _ = fixed_box_pressure(run, scene, (2.0, 14.0), tmp_path / "t.csv", md, face_gauges=FACE)
+    np.testing.assert_allclose(table.error_face_incident_pct, 0.0, atol=1e-4)
+    text = md.read_text()
+    assert "3.60 cm at the seaward face" in text and "K_T at the faces" in text
+    assert "probes with the hydrostatic correction" in text  # fixed_box.yaml sets it
+    fixed_box_pressure(run, scene, (2.0, 14.0), tmp_path / "t.csv", md)
+    assert "at the seaward face;" not in md.read_text() and "nan cm" not in md.read_text()

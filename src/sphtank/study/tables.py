@@ -34,9 +34,10 @@ def fixed_box_pressure(run, scene, window, csv_path, md_path, face_gauges=(), fa
          "sph": waves["K_T_sph_at_faces"], "theory": waves["K_T_theory"]},
     ])
     waves_rows["difference"] = waves_rows.sph - waves_rows.theory
+    at_face = (f", {200 * waves['incident_amplitude_at_face_m']:.2f} cm at the seaward face"
+               if np.isfinite(waves["incident_amplitude_at_face_m"]) else "")
     src = source_line(run, f"steady window {window[0]:g}-{window[1]:g} s; incident H "
-                      f"{100 * waves['incident_height_m']:.2f} cm (U1-U2), "
-                      f"{200 * waves['incident_amplitude_at_face_m']:.2f} cm at the seaward face; "
+                      f"{100 * waves['incident_height_m']:.2f} cm (U1-U2){at_face}; "
                       f"probes {'with' if scene.output.probe_correction == 'hydrostatic' else 'without'} "
                       "the hydrostatic correction; theory for the represented box "
                       f"{waves['represented_width_m']:.3f} m wide, draft {waves['represented_draft_m']:.3f} m")
