@@ -58,7 +58,7 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
     # the incident wave that reaches the face, for the same fit as the theory's (scale = 1
     # with no face gauges): theory scaled by it compares the body's response to the wave
     # it meets, where the SPH waves have lost 4-6 % of their amplitude since U1-U2
-    scale = face.pop("_incident_scale")
+    scale = face["incident_amplitude_at_face_m"] / a_i if face["face_gauge_count"] else 1.0
     x_t = float(run.gauge_x.sel(gauge=downstream))
     omega = 2.0 * np.pi / T
     k = two.wavenumber
@@ -102,7 +102,7 @@ def _face_reflection(run, theory, t, window, names, decay, k, x0, x1, period):
     for, an error when the run lacks one of them."""
     out = {"K_R_sph_at_face": np.nan, "K_R_sph_at_face_no_decay": np.nan, "K_R_theory_at_face": np.nan,
            "incident_amplitude_at_face_m": np.nan, "face_decay_per_m": float(decay),
-           "face_gauges_m": (np.nan, np.nan), "face_gauge_count": 0, "_incident_scale": 1.0}
+           "face_gauges_m": (np.nan, np.nan), "face_gauge_count": 0}
     if not names:
         return out
     have = list(map(str, run.gauge.values))
@@ -122,7 +122,6 @@ def _face_reflection(run, theory, t, window, names, decay, k, x0, x1, period):
                 # the SPH incident at the face, corrected by the fit's bias on the theory's own
                 # surface (its evanescent modes): theory.amplitude * sph / th
                 "incident_amplitude_at_face_m": theory.amplitude * sph.incident_amplitude / th.incident_amplitude,
-                "_incident_scale": sph.incident_amplitude / th.incident_amplitude,
                 "face_gauges_m": (float(xs.min()), float(xs.max())), "face_gauge_count": len(names)})
     return out
 
