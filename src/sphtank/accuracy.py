@@ -263,6 +263,7 @@ def report(rows, csv_path, orders_path, md_path, fig_path, source):
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker as ticker
     import pandas as pd
 
     from .output import write_text
@@ -296,6 +297,11 @@ def report(rows, csv_path, orders_path, md_path, fig_path, source):
             ax.scatter(f.wall_s, f.error, s=110, facecolor="none", edgecolor="crimson", zorder=4)
         ax.set_xscale("log")
         ax.set_yscale("log")
+        # wall times at 1, 2, 5 x 10^n in plain numbers: matplotlib's own minor labels on a
+        # span of one or two decades overlap
+        ax.xaxis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
+        ax.xaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+        ax.xaxis.set_minor_formatter(ticker.NullFormatter())
         ax.set_xlabel("wall time of the run, s (2 threads)")
         ax.set_ylabel("error")
         ax.set_title({"hydrostatic": "hydrostatic pressure (still water)",
