@@ -255,6 +255,23 @@ MARKERS = {"default": "o", "integrator=symplectic": "s", "integrator=predictor_c
            "boundary_correction=complement": "P"}
 
 
+def source_line(rows, profile, report_prov):
+    """'sphtank.accuracy, profile P, N runs, commit C, CPU': the commit(s) and CPU(s) that
+    made the runs (each row carries its own, benchmark_run), and the report's commit where
+    it differs from theirs; rows without provenance count as 'unknown'."""
+    def tag(commit, dirty):
+        return f"{str(commit)[:10]}{' (dirty)' if int(dirty) else ''}"
+
+    runs = sorted({tag(r.get("git_commit", "unknown"), r.get("git_dirty", 0)) for r in rows})
+    cpus = sorted({str(r.get("cpu", "unknown")) for r in rows})
+    report = tag(report_prov["git_commit"], report_prov["git_dirty"])
+    line = (f"sphtank.accuracy, profile {profile}, {len(rows)} runs, "
+            f"commit{'s' if len(runs) > 1 else ''} {', '.join(runs)}, {', '.join(cpus)}")
+    if runs != [report]:
+        line += f"; tables and figure at commit {report}"
+    return line
+
+
 def report(rows, csv_path, orders_path, md_path, fig_path, source):
     """Write the benchmark CSV (one row per run), the observed orders, a Markdown
     summary (defaults and the Pareto front per metric) and the figure of error against
@@ -330,4 +347,5 @@ def report(rows, csv_path, orders_path, md_path, fig_path, source):
     return df
 
 
-__all__ = ["plan", "scene_for", "measure", "pareto_front", "convergence_orders", "report", "METRICS"]
+__all__ = ["plan", "scene_for", "measure", "pareto_front", "convergence_orders", "source_line", "report",
+           "METRICS"]

@@ -61,3 +61,12 @@ def test_hydrostatic_run_measures_the_probe_pressure_error(tmp_path):
     assert row["error"] == max(abs(row["p_0.1_error"]), abs(row["p_0.3_error"]))
     assert row["error"] < 0.05  # hydrostatic within 5 % even at dx = 0.04 (measured 2 %)
     assert math.isfinite(row["wall_s"])
+
+
+def test_source_line_names_the_runs_commit_and_cpu_and_a_later_report_commit():
+    rows = [{"git_commit": "a" * 40, "git_dirty": 0, "cpu": "AMD EPYC"}] * 3
+    same = accuracy.source_line(rows, "quick", {"git_commit": "a" * 40, "git_dirty": 0})
+    assert same == "sphtank.accuracy, profile quick, 3 runs, commit aaaaaaaaaa, AMD EPYC"
+    later = accuracy.source_line(rows + [{}], "quick", {"git_commit": "b" * 40, "git_dirty": 1})
+    assert later == ("sphtank.accuracy, profile quick, 4 runs, commits aaaaaaaaaa, unknown, AMD EPYC, unknown; "
+                     "tables and figure at commit bbbbbbbbbb (dirty)")

@@ -7,8 +7,6 @@ from sphtank.output import provenance
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
 rows = [json.loads(open(p).read()) for p in snakemake.input]
-prov = provenance()
-source = (f"sphtank.accuracy, profile {snakemake.wildcards.profile}, {len(rows)} runs, commit "
-          f"{prov['git_commit'][:10]}{' (dirty)' if prov['git_dirty'] else ''}, {prov.get('cpu', '')}")
+source = accuracy.source_line(rows, snakemake.wildcards.profile, provenance())
 accuracy.report(rows, snakemake.output.csv, snakemake.output.orders, snakemake.output.md,
                 snakemake.output.fig, source)
