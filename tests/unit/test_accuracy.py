@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from sphtank import accuracy
+from sphtank.study import accuracy_report
 from sphtank.theory import linear_waves
 
 
@@ -65,8 +66,8 @@ def test_hydrostatic_run_measures_the_probe_pressure_error(tmp_path):
 
 def test_source_line_names_the_runs_commit_and_cpu_and_a_later_report_commit():
     rows = [{"git_commit": "a" * 40, "git_dirty": 0, "cpu": "AMD EPYC"}] * 3
-    same = accuracy.source_line(rows, "quick", {"git_commit": "a" * 40, "git_dirty": 0})
+    same = accuracy_report.source_line(rows, "quick", {"git_commit": "a" * 40, "git_dirty": 0})
     assert same == "sphtank.accuracy, profile quick, 3 runs, commit aaaaaaaaaa, AMD EPYC"
-    later = accuracy.source_line(rows + [{}], "quick", {"git_commit": "b" * 40, "git_dirty": 1})
+    later = accuracy_report.source_line(rows + [{}], "quick", {"git_commit": "b" * 40, "git_dirty": 1})
     assert later == ("sphtank.accuracy, profile quick, 4 runs, commits aaaaaaaaaa, unknown, AMD EPYC, unknown; "
                      "tables and figure at commit bbbbbbbbbb (dirty)")
