@@ -133,7 +133,17 @@ def cmd_calibrate(args):
 def cmd_inspect(args):
     import xarray as xr
 
-    with xr.open_dataset(args.file, engine="netcdf4") as ds:
+    path = Path(args.file)
+    if not path.is_file():
+        print(f"sphtank: '{path}' does not exist (give a run.nc or fields.nc written by sphtank run)",
+              file=sys.stderr)
+        return 2
+    try:
+        ds = xr.open_dataset(path, engine="netcdf4")
+    except (OSError, ValueError) as exc:
+        print(f"sphtank: '{path}' is not a readable netCDF file ({exc})", file=sys.stderr)
+        return 2
+    with ds:
         print(ds)
         keys = ("case", "status", "git_commit", "git_dirty", "scene_hash", "dx_m", "steps",
                 "wall_time_s", "numba_threads", "cpu")

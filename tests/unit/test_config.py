@@ -161,3 +161,14 @@ def test_provenance_comment_holds_every_run_key_and_the_scene_yaml():
     assert first == ("# provenance: sphtank 0.1.0, commit 0123456789 (dirty), scene feedc0ffee123456, "
                      "numpy 2.4, numba 0.68, 2 threads, 12 s wall, 456 steps, CPU Xeon")
     assert scene == ["# scene: name: x", "# scene: tank:", "# scene:   length: 2.0"]
+
+
+def test_cli_inspect_names_a_missing_or_unreadable_file(tmp_path, capsys):
+    from sphtank import cli
+
+    assert cli.main(["inspect", str(tmp_path / "run.nc")]) == 2
+    assert "run.nc' does not exist" in capsys.readouterr().err
+    junk = tmp_path / "junk.nc"
+    junk.write_text("not netCDF\n")
+    assert cli.main(["inspect", str(junk)]) == 2
+    assert "junk.nc' is not a readable netCDF file" in capsys.readouterr().err
