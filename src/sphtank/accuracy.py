@@ -33,6 +33,7 @@ import numpy as np
 import xarray as xr
 
 from . import config, simulation
+from .kernels import cache_use
 from .analysis.harmonics import harmonic
 from .analysis.still_water import hydrostatic_error
 from .theory import linear_waves, radiation
@@ -199,7 +200,10 @@ def measure(run, work_dir=None):
         m = sim.model
         row = {"name": run["name"], "metric": run["metric"], "dx_m": run["dx"], "short": run["short"],
                "changed": run["changed"], **run["choice"], "particles": int(m.p.n), "steps": int(m.steps),
-               "simulated_s": round(m.time, 4), "wall_s": round(wall, 2), "status": status}
+               "simulated_s": round(m.time, 4), "wall_s": round(wall, 2), "status": status,
+               # > 0: kernels compiled in this process, which can round differently from a
+               # rerun that loads them from the cache (README, engine layout)
+               "numba_kernels_compiled": cache_use()[1]}
         if status != "finished":
             row["error"] = math.nan
             return row

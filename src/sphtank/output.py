@@ -82,7 +82,8 @@ def provenance(scene=None) -> dict:
 # What a run's result must say of how it was made (issue "Robust"): carried from run.nc
 # into every analysis, study dataset and table derived from it.
 RUN_PROVENANCE = ("sphtank_version", "git_commit", "git_dirty", "numpy_version", "numba_version",
-                  "numba_threads", "cpu", "scene_hash", "scene_yaml", "wall_time_s", "steps")
+                  "numba_threads", "cpu", "scene_hash", "scene_yaml", "wall_time_s", "steps",
+                  "numba_kernels_compiled", "numba_kernels_from_cache")
 
 
 def run_provenance(attrs) -> dict:

@@ -361,11 +361,17 @@ class Simulation:
                             np.zeros(checks.GUARD_CHUNKS, dtype=np.int64), np.zeros(checks.GUARD_CHUNKS))
 
     def run_attrs(self, status: str) -> dict:
+        from .kernels import cache_use
+
         m = self.model
+        loaded, compiled = cache_use()
         return {"status": status, "wall_time_s": round(self.wall_time, 3), "steps": int(m.steps),
                 "pair_evaluations": int(m.evaluations), "sorts": int(m.sorts),
                 "simulated_time_s": float(m.time), "stop_time_s": self.stop_time,
-                "particles": int(m.p.n)}
+                "particles": int(m.p.n),
+                # kernel signatures loaded from numba's cache / compiled in this process
+                # (bitwise equality between runs holds where both loaded: README, engine layout)
+                "numba_kernels_from_cache": loaded, "numba_kernels_compiled": compiled}
 
     def _check(self):
         m = self.model
