@@ -33,9 +33,9 @@ import numpy as np
 import xarray as xr
 
 from . import config, simulation
-from .kernels import cache_use
 from .analysis.harmonics import harmonic
 from .analysis.still_water import hydrostatic_error
+from .kernels import cache_use
 from .theory import linear_waves, radiation
 
 CASES = Path(__file__).resolve().parents[2] / "config" / "cases"
