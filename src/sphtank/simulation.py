@@ -23,7 +23,7 @@ import numpy as np
 import xarray as xr
 
 from . import output
-from .kernels import checks
+from .kernels import cache_use, checks
 from .kernels.body import body_loads
 from .kernels.interpolate import probe_pressure, surface_elevation
 from .model import Model
@@ -361,8 +361,6 @@ class Simulation:
                             np.zeros(checks.GUARD_CHUNKS, dtype=np.int64), np.zeros(checks.GUARD_CHUNKS))
 
     def run_attrs(self, status: str) -> dict:
-        from .kernels import cache_use
-
         m = self.model
         loaded, compiled = cache_use()
         return {"status": status, "wall_time_s": round(self.wall_time, 3), "steps": int(m.steps),

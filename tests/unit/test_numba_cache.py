@@ -5,8 +5,7 @@ import os
 import subprocess
 import sys
 
-PROBE = ("import numpy as np\n"
-         "from sphtank.kernels import cache_use, wendland, eos\n"
+PROBE = ("from sphtank.kernels import cache_use, wendland, eos\n"
          "wendland.w(0.5, 1.0)\n"
          "eos.tait_pressure(1001.0, 1000.0, 1e5, 7.0)\n"
          "print(*cache_use())\n")
