@@ -198,12 +198,16 @@ def measure(run, work_dir=None):
             status = f"stopped: {exc}"
         wall = time.perf_counter() - t0
         m = sim.model
+        prov = sim.provenance  # as the run started
         row = {"name": run["name"], "metric": run["metric"], "dx_m": run["dx"], "short": run["short"],
                "changed": run["changed"], **run["choice"], "particles": int(m.p.n), "steps": int(m.steps),
                "simulated_s": round(m.time, 4), "wall_s": round(wall, 2), "status": status,
                # > 0: kernels compiled in this process, which can round differently from a
                # rerun that loads them from the cache (README, engine layout)
-               "numba_kernels_compiled": cache_use()[1]}
+               "numba_kernels_compiled": cache_use()[1],
+               # where the row came from: its wall time means something only with the
+               # commit and the CPU
+               **{k: prov[k] for k in ("git_commit", "git_dirty", "cpu")}}
         if status != "finished":
             row["error"] = math.nan
             return row

@@ -5,14 +5,11 @@ import logging
 import numba
 
 from sphtank import accuracy
-from sphtank.output import provenance, write_text
+from sphtank.output import write_text
 
 numba.set_num_threads(min(snakemake.threads, numba.config.NUMBA_NUM_THREADS))
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 row = accuracy.measure(dict(snakemake.params.run))
 row["threads"] = numba.get_num_threads()
-# where the row came from: its wall time means something only with the commit and the CPU
-prov = provenance()
-row.update({"git_commit": prov["git_commit"], "git_dirty": prov["git_dirty"], "cpu": prov["cpu"]})
 logging.info(row)
 write_text(json.dumps(row, indent=1, default=float) + "\n", snakemake.output[0])

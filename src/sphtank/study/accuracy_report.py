@@ -15,7 +15,7 @@ MARKERS = {"default": "o", "integrator=symplectic": "s", "integrator=predictor_c
 
 def source_line(rows, profile, report_prov):
     """'sphtank.accuracy, profile P, N runs, commit C, CPU': the commit(s) and CPU(s) that
-    made the runs (each row carries its own, benchmark_run), and the report's commit where
+    made the runs (each row carries its own, sphtank.accuracy.measure), and the report's commit where
     it differs from theirs; rows without provenance count as 'unknown'."""
     def tag(commit, dirty):
         return f"{str(commit)[:10]}{' (dirty)' if int(dirty) else ''}"
