@@ -1,4 +1,5 @@
 """Shared fixtures: scenes from config/cases with overrides, and the reference data."""
+import os
 from pathlib import Path
 
 import pytest
@@ -38,6 +39,17 @@ def pytest_addoption(parser):
 
 def pytest_configure(config):
     config.addinivalue_line("markers", "slow: a costly check, run with --slow")
+    # Under pytest-xdist (the README's `-n 2`) each worker is one process on one of the two
+    # cores: its kernels run on one numba thread, so that two workers never put more busy
+    # threads on the cores than there are (the OpenMP layer spins, and oversubscribed runs
+    # crawl).  The runs the tests start in subprocesses (the smoke workflow, whose profile
+    # has run_threads 1; the checkpoint runs) ask for one thread themselves.  Do not set
+    # NUMBA_NUM_THREADS here: numba rereads it at each compile and refuses a change once
+    # its threads are up; the thread-count test still sets two for its own runs.
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        import numba
+
+        numba.set_num_threads(1)
 
 
 def pytest_collection_modifyitems(config, items):

@@ -37,15 +37,17 @@ def test_one_and_two_threads_agree_to_1e_12_over_100_steps(load_case, integrator
     if numba.config.NUMBA_NUM_THREADS < 2:
         pytest.skip("needs two numba threads")
     scene = _scene(load_case, numerics={"dx": 0.04, "integrator": integrator})
-    states = []
-    for threads in (1, 2):
-        numba.set_num_threads(threads)
-        m = Model(scene)
-        for _ in range(100):
-            m.advance(m.prepare())
-        order = np.argsort(m.p.pid)
-        states.append(np.stack([m.p.x[order], m.p.y[order], m.p.vx[order], m.p.vy[order], m.p.rho[order]]))
-    numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+    states, before = [], numba.get_num_threads()
+    try:
+        for threads in (1, 2):
+            numba.set_num_threads(threads)
+            m = Model(scene)
+            for _ in range(100):
+                m.advance(m.prepare())
+            order = np.argsort(m.p.pid)
+            states.append(np.stack([m.p.x[order], m.p.y[order], m.p.vx[order], m.p.vy[order], m.p.rho[order]]))
+    finally:
+        numba.set_num_threads(before)  # one under pytest-xdist (conftest), all otherwise
     assert np.max(np.abs(states[0] - states[1])) <= 1e-12
 
 
