@@ -14,6 +14,8 @@ import os
 import pickle
 from pathlib import Path
 
+from .kernels.cells import CELL_ORDER
+
 log = logging.getLogger("sphtank")
 
 MODEL_ARRAYS = ("cell_of", "cell_start", "cell_fluid", "nbr", "nbr_count", "nbr_moving", "near_boundary",
@@ -40,6 +42,7 @@ def save(sim, path):
     m = sim.model
     state = {
         "scene_hash": m.scene.hash(),
+        "cell_order": CELL_ORDER,
         "f": m.p.f.copy(), "i": m.p.i.copy(),
         "arrays": {k: getattr(m, k).copy() for k in MODEL_ARRAYS},
         "scalars": {k: getattr(m, k) for k in MODEL_SCALARS},
@@ -81,6 +84,11 @@ def restore(sim, path) -> bool:
             a[...] = v
     for k, v in state["scalars"].items():
         setattr(m, k, v)
+    if state.get("cell_order", "rows") != CELL_ORDER:
+        # written before the cells ran in columns (session 18): the particles stand, the
+        # cell and neighbour lists are rebuilt in this code's order
+        log.warning(f"{path}: cell lists in {state.get('cell_order', 'rows')}, rebuilt in {CELL_ORDER}")
+        m.sort()
     for k, v in state["wavemaker"].items():
         setattr(m.wavemaker, k, v)
     if m.bodies is not None:

@@ -71,7 +71,7 @@ class Model:
         self.mu_max = np.zeros(n)
         self.bsum = np.zeros((N_BSUM, n))
         # neighbour lists within 2h + skin, rebuilt at every sort
-        self.nbr = np.zeros((n, 4 * LIST_PAD), dtype=np.int32)
+        self.nbr = np.zeros((n, 32), dtype=np.int32)  # widened at a sort if too narrow
         self.nbr_count = np.zeros(n, dtype=np.int64)
         self.nbr_moving = np.zeros(n, dtype=np.int64)
         self._reach2 = (2.0 * h + self.skin) ** 2

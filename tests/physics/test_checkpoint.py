@@ -97,3 +97,42 @@ def test_interrupted_text_write_keeps_the_previous_file(tmp_path, monkeypatch):
         output.write_text("new\n", target)
     monkeypatch.undo()
     assert target.read_text() == "old\n"
+
+
+def test_checkpoint_in_the_row_cell_order_resumes_with_its_lists_rebuilt(tmp_path, load_case):
+    """A checkpoint written before the cells ran in columns (no cell_order, lists in row
+    order) resumes: the particles are kept and the cell and neighbour lists rebuilt, so
+    that they are exactly those a fresh sort of the same particles gives."""
+    import pickle
+
+    from sphtank import simulation
+    from sphtank.checkpoint import restore, save
+    from sphtank.model import Model
+
+    scene = load_case("still_water", numerics={"dx": 0.04}, run={"duration": 0.2},
+                      output={"snapshot_times": []})
+    sim = simulation.from_scene(scene, tmp_path / "a")
+    for _ in range(50):
+        sim.model.advance(sim.model.prepare())
+    path = tmp_path / "old.pkl"
+    save(sim, path)
+    with open(path, "rb") as fh:
+        state = pickle.load(fh)
+    del state["cell_order"]
+    for name in ("cell_of", "cell_start", "nbr"):  # what the row-order lists would not match
+        state["arrays"][name] = np.zeros_like(state["arrays"][name])
+    with open(path, "wb") as fh:
+        pickle.dump(state, fh)
+    again = simulation.from_scene(scene, tmp_path / "b")
+    assert restore(again, path)
+    m, fresh = again.model, Model(scene)
+    order_a, order_b = np.argsort(sim.model.p.pid), np.argsort(m.p.pid)  # the sort may reorder them
+    np.testing.assert_array_equal(sim.model.p.f[:, order_a], m.p.f[:, order_b])
+    fresh.p.f[:] = m.p.f
+    fresh.p.i[:] = m.p.i
+    fresh.sort()
+    for name in ("cell_of", "cell_start", "nbr_count"):
+        np.testing.assert_array_equal(getattr(m, name), getattr(fresh, name), err_msg=name)
+    assert m.time == sim.model.time and m.steps == sim.model.steps
+    again.run()  # and the resumed run finishes
+    assert again.model.time == pytest.approx(0.2)

@@ -1,13 +1,20 @@
-"""Cell-linked list: particles sorted by cell (counting sort), cells scanned as row strips.
+"""Cell-linked list: particles sorted by cell (counting sort), cells scanned as column strips.
 
-Cell c = iy * ncx + ix on a grid of origin (x0, y0) and size s; the particles of a
-cell are the contiguous range cell_start[c] .. cell_start[c + 1] of the sorted
-arrays, so the ix - span .. ix + span cells of one row are one contiguous strip.
+Cell c = ix * ncy + iy on a grid of origin (x0, y0) and size s (columns, y fastest);
+the particles of a cell are the contiguous range cell_start[c] .. cell_start[c + 1] of
+the sorted arrays, so the iy - span .. iy + span cells of one column are one contiguous
+strip.  Columns, because a wave tank is long and shallow: a particle's neighbours then
+lie within a few hundred places of it in the sorted arrays (a few columns of ncy cells)
+instead of a few thousand (rows of ncx cells), and the pair loop's gathers hit the
+nearer caches (its fluid pass 0.92 of the time of the row order's on case 2 at dx = 0.01).
 Particles outside the grid are clamped into its edge cells, which keeps every pair
 (the distance test decides) at the cost of longer strips.
 """
 import numpy as np
 from numba import njit, prange
+
+# checkpoints record the cell order of their cell and neighbour lists (sphtank.checkpoint)
+CELL_ORDER = "columns"
 
 
 @njit(cache=True, inline="always")
@@ -37,7 +44,7 @@ def sort_by_cell(x, y, kind, x0, y0, inv_s, ncx, ncy, cell_of, cell_start, cell_
     cell_fluid[:] = 0
     for i in range(n):
         ix, iy = cell_xy(x[i], y[i], x0, y0, inv_s, ncx, ncy)
-        c = iy * ncx + ix
+        c = ix * ncy + iy
         cell_of[i] = c
         counts[c] += 1
         if kind[i] == 0:

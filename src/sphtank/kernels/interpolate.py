@@ -17,10 +17,10 @@ def _fluid_sums(px, py, x, y, rho, mass, p, kind, cell_start, k, span, g_corr):
     cix, ciy = cell_xy(px, py, k.x0, k.y0, k.inv_s, k.ncx, k.ncy)
     sw = 0.0
     spw = 0.0
-    for iy in range(max(ciy - span, 0), min(ciy + span, k.ncy - 1) + 1):
-        row = iy * k.ncx
-        for j in range(cell_start[row + max(cix - span, 0)],
-                       cell_start[row + min(cix + span, k.ncx - 1) + 1]):
+    for ix in range(max(cix - span, 0), min(cix + span, k.ncx - 1) + 1):
+        col = ix * k.ncy
+        for j in range(cell_start[col + max(ciy - span, 0)],
+                       cell_start[col + min(ciy + span, k.ncy - 1) + 1]):
             if kind[j] != FLUID:
                 continue
             dx = px - x[j]

@@ -69,12 +69,13 @@ def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_st
     """
     n = x.shape[0]
     ncx = k.ncx
+    ncy = k.ncy
     span = k.span
     for i in prange(n):
         ki = kind[i]
         c = cell_of[i]
-        ciy = c // ncx
-        cix = c - ciy * ncx
+        cix = c // ncy
+        ciy = c - cix * ncy
         ylo = max(ciy - span, 0)
         yhi = min(ciy + span, k.ncy - 1)
         xlo = max(cix - span, 0)
@@ -83,9 +84,9 @@ def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_st
         boundary = ki != FLUID
         if ki != FLUID:
             nfl = 0
-            for iy in range(ylo, yhi + 1):
-                for ix in range(xlo, xhi + 1):
-                    nfl += cell_fluid[iy * ncx + ix]
+            for ix in range(xlo, xhi + 1):
+                for iy in range(ylo, yhi + 1):
+                    nfl += cell_fluid[ix * ncy + iy]
             if nfl == 0 and ki < BODY:
                 ax[i] = 0.0
                 ay[i] = 0.0
@@ -113,9 +114,9 @@ def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_st
         b_vw = 0.0
         b_mw = 0.0
         b_pw = 0.0
-        for iy in range(ylo, yhi + 1):
-            row = iy * ncx
-            for j in range(cell_start[row + xlo], cell_start[row + xhi + 1]):
+        for ix in range(xlo, xhi + 1):
+            col = ix * ncy
+            for j in range(cell_start[col + ylo], cell_start[col + yhi + 1]):
                 dx = xi - x[j]
                 dy = yi - y[j]
                 r2 = dx * dx + dy * dy
@@ -181,16 +182,17 @@ def count_pairs(x, y, cell_of, cell_start, k, out):
     """Directed neighbour pairs within 2h per particle (for benchmarks)."""
     n = x.shape[0]
     ncx = k.ncx
+    ncy = k.ncy
     span = k.span
     for i in prange(n):
         c = cell_of[i]
-        ciy = c // ncx
-        cix = c - ciy * ncx
+        cix = c // ncy
+        ciy = c - cix * ncy
         cnt = 0
-        for iy in range(max(ciy - span, 0), min(ciy + span, k.ncy - 1) + 1):
-            row = iy * ncx
-            for j in range(cell_start[row + max(cix - span, 0)],
-                           cell_start[row + min(cix + span, ncx - 1) + 1]):
+        for ix in range(max(cix - span, 0), min(cix + span, ncx - 1) + 1):
+            col = ix * ncy
+            for j in range(cell_start[col + max(ciy - span, 0)],
+                           cell_start[col + min(ciy + span, ncy - 1) + 1]):
                 dx = x[i] - x[j]
                 dy = y[i] - y[j]
                 if dx * dx + dy * dy < k.four_h2 and j != i:
@@ -224,12 +226,23 @@ def step_limits(ax, ay, vx, vy, cs, mu_max, kind, gx, gy):
 
 
 # ----------------------------------------------------------------------------- fast kernel
-LIST_PAD = 8  # neighbour lists are padded (with the particle itself) to a multiple of this
+# Neighbour lists are padded (with the particle itself) to a multiple of LIST_PAD, the
+# number of float64 lanes in the pair loop's vectors: LLVM vectorises it 4 wide (AVX2, and
+# its default 256-bit vectors on AVX-512), so no list ends in a scalar remainder.  8 (the
+# float32 prototype's width) computed up to 7 zero pairs more per particle: 4 gives the same
+# rates bitwise and a step 0.91-0.96 of the time (README, Speed).
+LIST_PAD = 4
 FASTMATH = {"nnan", "ninf", "nsz", "arcp", "contract", "reassoc"}
 # The list kernels read j = nbr[i, jj] & INDEX_MASK: the mask tells LLVM that j is not
 # negative, which drops numba's wrap-around test and lets the vector gathers use 32-bit
 # indices (rates 2.8 -> 2.1 ms on the 43.8k still-water tank, 2 threads).
 INDEX_MASK = 0x7FFFFFFF
+
+
+@njit(cache=True, inline="always")
+def _padded(cnt):
+    """The length of a neighbour list of cnt entries with its padding (LIST_PAD)."""
+    return ((cnt + LIST_PAD - 1) // LIST_PAD) * LIST_PAD
 
 
 @njit(cache=True, parallel=True)
@@ -252,22 +265,23 @@ def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count
     nbr.shape[1] the caller enlarges nbr and calls again."""
     n = x.shape[0]
     ncx = k.ncx
+    ncy = k.ncy
     span = k.span
     last = nbr.shape[1] - 1
     longest = 0
     for i in prange(n):
         c = cell_of[i]
-        ciy = c // ncx
-        cix = c - ciy * ncx
+        cix = c // ncy
+        ciy = c - cix * ncy
         xi = x[i]
         yi = y[i]
         cnt = 0
         mov = 0
         bnd = 0
-        for iy in range(max(ciy - span, 0), min(ciy + span, k.ncy - 1) + 1):
-            row = iy * ncx
-            for j in range(cell_start[row + max(cix - span, 0)],
-                           cell_start[row + min(cix + span, ncx - 1) + 1]):
+        for ix in range(max(cix - span, 0), min(cix + span, ncx - 1) + 1):
+            col = ix * ncy
+            for j in range(cell_start[col + max(ciy - span, 0)],
+                           cell_start[col + min(ciy + span, ncy - 1) + 1]):
                 dx = xi - x[j]
                 dy = yi - y[j]
                 inside = np.int64((dx * dx + dy * dy < reach2) & (j != i))
@@ -280,7 +294,7 @@ def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count
         n_moving[i] = mov
         near_boundary[i] = bnd if kind[i] == FLUID else 0
         if cnt <= last:
-            for q in range(cnt, min(((cnt + LIST_PAD - 1) // LIST_PAD) * LIST_PAD, last + 1)):
+            for q in range(cnt, min(_padded(cnt), last + 1)):
                 nbr[i, q] = i
         longest = max(longest, cnt)
     return longest
@@ -359,41 +373,70 @@ def _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, k):
     return k.xsph * s_x, k.xsph * s_y, k.ddt_c * dd
 
 
-@njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
+@njit(cache=True)
 def pair_rates(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, n_moving, k,
                ax, ay, drho, xsx, xsy, mu_max, bsum):
     """The rates of pair_rates_reference (same equations, same outputs) over neighbour
-    lists: one branch-free, vectorised loop per fluid or body particle.  Each particle's
-    sums run over its own list in a fixed order, so the result does not depend on the
-    thread count.  Boundary particles without fluid or body neighbours are skipped.
-    Body particles are boundary particles (their density from the fluid side, 4-5) that
-    also get the momentum sum, m_a times which is their load (6.1)."""
-    extras = k.xsph > 0.0 or k.ddt > 0.0
+    lists, in two passes: the fluid and body particles' sums (_moving_pass, then
+    _fluid_extras_pass where XSPH or delta-SPH is on), then the boundary particles'
+    (_boundary_pass).  Each particle's sums run over its own list in a fixed order, so
+    the result does not depend on the thread count.  Body particles are boundary
+    particles (their density from the fluid side, 4-5) that also get the momentum sum,
+    m_a times which is their load (6.1), so they are in both passes.  xsx, xsy are
+    written only with XSPH or delta-SPH on (zero otherwise, as allocated).
+
+    Before session 17 one loop held every branch (fluid, body, boundary, extras), and the
+    branches cost the vectorised loop: inside the time loop at dx = 0.01 on the AMD host a
+    step now takes 0.88 (case 2), 0.93 (case 1, delta-SPH), 0.92 (still water) and 0.88
+    (dam break) of that kernel's (README, Speed)."""
+    _moving_pass(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, k, ax, ay, drho, mu_max, bsum)
+    if k.xsph > 0.0 or k.ddt > 0.0:
+        _fluid_extras_pass(x, y, vx, vy, rho, mass, kind, nbr, count, k, drho, xsx, xsy)
+    _boundary_pass(x, y, vx, vy, rho, mass, pr, kind, nbr, count, n_moving, k, drho, bsum)
+
+
+@njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
+def _moving_pass(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, k, ax, ay, drho, mu_max, bsum):
+    """Fluid and body particles: one branch-free, vectorised loop each over the padded
+    list (3.1-3.5); zero rates for the wall and paddle particles, zero bsum for the fluid."""
     for i in prange(x.shape[0]):
         ki = kind[i]
-        nb = ((count[i] + LIST_PAD - 1) // LIST_PAD) * LIST_PAD
         a_x = 0.0
         a_y = 0.0
         mum = 0.0
-        s_x = 0.0
-        s_y = 0.0
         if ki == FLUID or ki >= BODY:
-            d_rho, a_x, a_y, mum = _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, nb, k)
-            if extras and ki == FLUID:
-                s_x, s_y, dd = _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, k)
-                d_rho += dd
-        if ki == FLUID:
-            drho[i] = d_rho
-            for r in range(N_BSUM):
-                bsum[r, i] = 0.0
-        else:
-            _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, count[i], n_moving[i], k,
-                           drho, bsum)
+            d_rho, a_x, a_y, mum = _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, _padded(count[i]), k)
+            if ki == FLUID:
+                drho[i] = d_rho
+                for r in range(N_BSUM):
+                    bsum[r, i] = 0.0
         ax[i] = a_x
         ay[i] = a_y
+        mu_max[i] = mum
+
+
+@njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
+def _fluid_extras_pass(x, y, vx, vy, rho, mass, kind, nbr, count, k, drho, xsx, xsy):
+    """Where XSPH or delta-SPH is on: the fluid's XSPH drift (3.6) and density diffusion,
+    added to the continuity rate of _moving_pass (zero drift for the other kinds)."""
+    for i in prange(x.shape[0]):
+        s_x = 0.0
+        s_y = 0.0
+        if kind[i] == FLUID:
+            s_x, s_y, dd = _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, _padded(count[i]), k)
+            drho[i] += dd
         xsx[i] = s_x
         xsy[i] = s_y
-        mu_max[i] = mum
+
+
+@njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
+def _boundary_pass(x, y, vx, vy, rho, mass, pr, kind, nbr, count, n_moving, k, drho, bsum):
+    """Wall, paddle and body particles: continuity and the fluid sums of the density
+    correction (_boundary_sums)."""
+    for i in prange(x.shape[0]):
+        if kind[i] != FLUID:
+            _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, count[i], n_moving[i], k,
+                           drho, bsum)
 
 
 @njit(cache=True, inline="always")
