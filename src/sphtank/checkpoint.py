@@ -84,10 +84,10 @@ def restore(sim, path) -> bool:
             a[...] = v
     for k, v in state["scalars"].items():
         setattr(m, k, v)
-    if state.get("cell_order", "rows") != CELL_ORDER:
-        # written before the cells ran in columns (session 18): the particles stand, the
-        # cell and neighbour lists are rebuilt in this code's order
-        log.warning(f"{path}: cell lists in {state.get('cell_order', 'rows')}, rebuilt in {CELL_ORDER}")
+    order = state.get("cell_order", "rows")  # no tag: written before session 18, in rows
+    if order != CELL_ORDER:
+        # the particles stand; the cell and neighbour lists are rebuilt in this code's order
+        log.warning(f"{path}: cell lists in {order}, rebuilt in {CELL_ORDER}")
         m.sort()
     for k, v in state["wavemaker"].items():
         setattr(m.wavemaker, k, v)

@@ -20,8 +20,8 @@ from .kernels.damping import damp_velocities, settle_fluid
 from .kernels.eos import update_pressure
 from .kernels.interpolate import surface_elevation
 from .kernels.paddle import move_flap, move_piston
-from .kernels.rates import (BODY, LIST_PAD, N_BSUM, Constants, build_neighbour_lists, pair_rates,
-                            step_limits)
+from .kernels.rates import (BODY, LIST_PAD, N_BSUM, Constants, build_neighbour_lists, padded_length,
+                            pair_rates, step_limits)
 from .particles import Particles
 
 SKIN = 0.1  # cell list skin in units of h: re-sort when particles may have moved skin/2
@@ -135,7 +135,7 @@ class Model:
                                             self.near_boundary)
             if longest < self.nbr.shape[1]:   # complete only below the width
                 break
-            width = ((int(longest * 1.25) + LIST_PAD - 1) // LIST_PAD + 1) * LIST_PAD
+            width = padded_length(int(longest * 1.25)) + LIST_PAD
             self.nbr = np.zeros((p.n, width), dtype=np.int32)
         # per-particle derived arrays follow the particles (the clip flags just refreshed)
         self.eos()

@@ -1,6 +1,7 @@
 """A run killed with SIGKILL and resumed from its checkpoint gives the same result as an
 uninterrupted run (bitwise on one thread); interrupted writes leave nothing finished-looking."""
 import os
+import pickle
 import signal
 import subprocess
 import sys
@@ -11,7 +12,9 @@ import pytest
 import xarray as xr
 import yaml
 
-from sphtank import output
+from sphtank import output, simulation
+from sphtank.checkpoint import restore, save
+from sphtank.model import Model
 
 
 def _scene_file(tmp_path, load_case, moored=False):
@@ -103,12 +106,6 @@ def test_checkpoint_in_the_row_cell_order_resumes_with_its_lists_rebuilt(tmp_pat
     """A checkpoint written before the cells ran in columns (no cell_order, lists in row
     order) resumes: the particles are kept and the cell and neighbour lists rebuilt, so
     that they are exactly those a fresh sort of the same particles gives."""
-    import pickle
-
-    from sphtank import simulation
-    from sphtank.checkpoint import restore, save
-    from sphtank.model import Model
-
     scene = load_case("still_water", numerics={"dx": 0.04}, run={"duration": 0.2},
                       output={"snapshot_times": []})
     sim = simulation.from_scene(scene, tmp_path / "a")

@@ -240,7 +240,7 @@ INDEX_MASK = 0x7FFFFFFF
 
 
 @njit(cache=True, inline="always")
-def _padded(cnt):
+def padded_length(cnt):
     """The length of a neighbour list of cnt entries with its padding (LIST_PAD)."""
     return ((cnt + LIST_PAD - 1) // LIST_PAD) * LIST_PAD
 
@@ -298,7 +298,7 @@ def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count
         n_moving[i] = mov
         near_boundary[i] = bnd if kind[i] == FLUID else 0
         if cnt <= last:
-            for q in range(cnt, min(_padded(cnt), last + 1)):
+            for q in range(cnt, min(padded_length(cnt), last + 1)):
                 nbr[i, q] = i
         longest = max(longest, cnt)
     return longest
@@ -381,9 +381,9 @@ def _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, k):
 def pair_rates(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, n_moving, k,
                ax, ay, drho, xsx, xsy, mu_max, bsum):
     """The rates of pair_rates_reference (same equations, same outputs) over neighbour
-    lists, in two passes: the fluid and body particles' sums (_moving_pass, then
-    _fluid_extras_pass where XSPH or delta-SPH is on), then the boundary particles'
-    (_boundary_pass).  Each particle's sums run over its own list in a fixed order, so
+    lists, in passes: the fluid and body particles' sums (_moving_pass), the fluid's XSPH
+    and delta-SPH sums where the scene has them (_fluid_extras_pass), then the boundary
+    particles' (_boundary_pass).  Each particle's sums run over its own list in a fixed order, so
     the result does not depend on the thread count.  Body particles are boundary
     particles (their density from the fluid side, 4-5) that also get the momentum sum,
     m_a times which is their load (6.1), so they are in both passes.  xsx, xsy are
@@ -409,7 +409,8 @@ def _moving_pass(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, k, ax, ay, d
         a_y = 0.0
         mum = 0.0
         if ki == FLUID or ki >= BODY:
-            d_rho, a_x, a_y, mum = _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, _padded(count[i]), k)
+            d_rho, a_x, a_y, mum = _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr,
+                                                padded_length(count[i]), k)
             if ki == FLUID:
                 drho[i] = d_rho
                 for r in range(N_BSUM):
@@ -427,7 +428,7 @@ def _fluid_extras_pass(x, y, vx, vy, rho, mass, kind, nbr, count, k, drho, xsx, 
         s_x = 0.0
         s_y = 0.0
         if kind[i] == FLUID:
-            s_x, s_y, dd = _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, _padded(count[i]), k)
+            s_x, s_y, dd = _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, padded_length(count[i]), k)
             drho[i] += dd
         xsx[i] = s_x
         xsy[i] = s_y
