@@ -100,6 +100,14 @@ def cmd_check(args):
     for _ in range(n_probe):
         model.advance(model.prepare())
     per_step = (time.perf_counter() - t0) / n_probe
+    # the steps from rest hold no re-sort; developed waves re-sort every 10-30 steps
+    # (case 2 at dx = 0.01: 11-30, README, Speed), a violent flow every few
+    sort_s = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        model.sort()
+        sort_s.append(time.perf_counter() - t0)
+    per_sort = sorted(sort_s)[1]
     relax = scene.numerics.relaxation_time
     steps = (scene.run.duration + relax) / dt
     c = model.p.counts()
@@ -123,8 +131,11 @@ def cmd_check(args):
               f"kt {ml.stiffness:.4g} N/m, pretension {ml.pretension:.4g} N/m")
     print(f"  first dt = {dt:.4e} s; about {steps:.0f} steps for {scene.run.duration} s"
           + (f" after {relax} s of relaxation before t = 0" if relax > 0 else ""))
-    print(f"  {per_step * 1e3:.2f} ms per step on {threads} thread(s) -> estimated wall time "
-          f"{steps * per_step:.0f} s (+ {compile_s:.1f} s start-up)")
+    wall = [steps * (per_step + per_sort / every) for every in (30, 10)]
+    print(f"  {per_step * 1e3:.2f} ms per step on {threads} thread(s) at rest, {per_sort * 1e3:.2f} ms per re-sort")
+    print(f"  estimated wall time {steps * per_step:.0f} s from rest, {wall[0]:.0f}-{wall[1]:.0f} s with a "
+          f"re-sort every 30-10 steps as in developed waves (+ {compile_s:.1f} s start-up; a violent flow "
+          f"re-sorts more often and its dt shrinks)")
     return 0
 
 

@@ -74,6 +74,28 @@ def test_cli_check_fails_before_compute(tmp_path, capsys):
     assert "water.depth = 0.8" in capsys.readouterr().err
 
 
+def test_cli_check_counts_the_particles_and_steps_a_run_would_take(capsys):
+    """`sphtank check` on a valid scene: the particle counts of the scene it builds, the
+    steps as duration over the first dt, and a wall-time range whose re-sort allowance
+    lies above the estimate from rest."""
+    import re
+
+    from conftest import CASES
+    from sphtank import cli
+    from sphtank.model import Model
+
+    assert cli.main(["check", str(CASES / "still_water.yaml"), "--set", "numerics.dx=0.04",
+                     "--set", "numerics.relaxation_time=0", "--threads", "1"]) == 0
+    out = capsys.readouterr().out
+    c = Model(config.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.04}})).p.counts()
+    assert f"particles: {c['total']} (fluid {c['fluid']}, wall {c['wall']}," in out
+    dt, steps = re.search(r"first dt = (\S+) s; about (\d+) steps for (\S+) s", out).group(1, 2)
+    duration = config.load(CASES / "still_water.yaml").run.duration
+    assert abs(int(steps) - duration / float(dt)) <= 1
+    rest, low, high = map(float, re.search(r"estimated wall time (\d+) s from rest, (\d+)-(\d+) s", out).groups())
+    assert rest <= low <= high
+
+
 def test_cli_refuses_a_file_as_out_and_non_positive_counts(tmp_path, capsys):
     from conftest import CASES
     from sphtank import cli
