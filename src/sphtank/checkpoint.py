@@ -18,11 +18,10 @@ from .kernels.cells import CELL_ORDER
 
 log = logging.getLogger("sphtank")
 
-# a checkpoint without x_at_sort, y_at_sort (before session 20) re-sorts at its first trip
 MODEL_ARRAYS = ("cell_of", "cell_start", "cell_fluid", "nbr", "nbr_count", "nbr_moving", "near_boundary",
-                "pressure", "pr", "cs", "x_at_sort", "y_at_sort")
-MODEL_SCALARS = ("time", "steps", "sorts", "lists_kept", "evaluations", "_moved", "_last_step_move",
-                 "last_dt", "stable_dt", "limits")
+                "pressure", "pr", "cs")
+MODEL_SCALARS = ("time", "steps", "sorts", "evaluations", "_moved", "_last_step_move", "last_dt",
+                 "stable_dt", "limits")
 WAVEMAKER_STATE = ("deviation", "correction", "t_step", "last_eta_reflected")
 
 

@@ -15,7 +15,7 @@ from .bodies import RigidBodies
 from .config import Scene
 from .kernels import wendland
 from .kernels.boundary import FORMS, correct_boundary_density
-from .kernels.cells import largest_displacement, permute_rows, sort_by_cell
+from .kernels.cells import permute_rows, sort_by_cell
 from .kernels.damping import damp_velocities, settle_fluid
 from .kernels.eos import update_pressure
 from .kernels.interpolate import surface_elevation
@@ -103,10 +103,6 @@ class Model:
         self.sorts = 0
         self.evaluations = 0
         self._moved = math.inf  # bound on displacement since the last sort, m
-        # positions at the last sort (m): when the bound trips, the actual displacement decides
-        self.x_at_sort = np.full(n, np.nan)
-        self.y_at_sort = np.full(n, np.nan)
-        self.lists_kept = 0  # trips of the bound after which the actual displacement kept the lists
         self._last_step_move = 0.0
         self.last_dt = 0.0  # the step taken last (shortened where it lands on an output time), s
         self.stable_dt = 0.0  # the stable step (7.8-7.11) prepare() found for it, s
@@ -143,27 +139,8 @@ class Model:
             self.nbr = np.zeros((p.n, width), dtype=np.int32)
         # per-particle derived arrays follow the particles (the clip flags just refreshed)
         self.eos()
-        self.x_at_sort[:] = p.x
-        self.y_at_sort[:] = p.y
         self.sorts += 1
         self._moved = 0.0
-
-    def _lists_stale(self) -> bool:
-        """Whether the cell and neighbour lists may miss a pair within 2h by the end of the
-        coming step.  They hold while every particle has moved less than half the skin
-        since the sort, with room for two more steps like the last (a scheme's second
-        evaluation).  The running bound (the fastest particle's move summed over the
-        steps) is checked first; when it trips, the particles' actual largest displacement
-        replaces it, and only that decides a re-sort: where the fastest particles jitter
-        or change from step to step, the lists are kept (README, Speed)."""
-        limit = 0.5 * self.skin - 2.0 * self._last_step_move
-        if self._moved <= limit:
-            return False
-        self._moved = largest_displacement(self.p.x, self.p.y, self.x_at_sort, self.y_at_sort)
-        if self._moved <= limit:
-            self.lists_kept += 1
-            return False
-        return True
 
     def evaluate(self):
         """Rates at the current state (one pair loop)."""
@@ -254,7 +231,7 @@ class Model:
     # ------------------------------------------------------------------ a step
     def prepare(self) -> float:
         """Sort if the cell list may be stale, evaluate rates; return the stable dt (s)."""
-        if self._lists_stale():
+        if self._moved + 2.0 * self._last_step_move > 0.5 * self.skin:
             self.sort()
         dt = self._rates_and_dt()
         if self.bodies is not None:

@@ -365,8 +365,6 @@ class Simulation:
         loaded, compiled = cache_use()
         return {"status": status, "wall_time_s": round(self.wall_time, 3), "steps": int(m.steps),
                 "pair_evaluations": int(m.evaluations), "sorts": int(m.sorts),
-                # trips of the displacement bound that kept the lists (Model._lists_stale)
-                "lists_kept": int(m.lists_kept),
                 "simulated_time_s": float(m.time), "stop_time_s": self.stop_time,
                 "particles": int(m.p.n),
                 # kernel signatures loaded from numba's cache / compiled in this process

@@ -152,40 +152,6 @@ def test_neighbour_lists_hold_exactly_the_pairs_within_the_reach(load_case, star
         assert np.all(m.nbr[i, cnt:padded] == i)
 
 
-def test_lists_kept_by_the_displacement_check_hold_every_pair_within_2h(load_case):
-    """When the running displacement bound trips, the particles' actual displacement since
-    the sort decides the re-sort (Model._lists_stale).  Here the bound is forced to trip
-    at every step of a developed dam break with a body, so that the check alone decides:
-    at every evaluation no particle has moved half the skin since the sort (the lists'
-    condition) and the lists hold every pair within 2h (k-d tree), and the check must
-    both keep lists and re-sort in the 200 steps."""
-    scene = config.replace(load_case("dam_break"), numerics={"dx": 0.04}, output={"snapshot_times": []},
-                           bodies=[{"name": "box", "center": [1.6, 0.3], "width": 0.4, "height": 0.2}])
-    m = Model(scene)
-    for _ in range(300):
-        m.advance(m.prepare())
-    sorts, kept = m.sorts, m.lists_kept
-    n = m.p.n
-    m.sort()
-    x0, y0, last = m.p.x.copy(), m.p.y.copy(), m.sorts
-    for _ in range(200):
-        m._moved = np.inf  # the bound trips
-        dt = m.prepare()
-        p = m.p
-        if m.sorts != last:  # re-sorted: positions (in the new order) at this sort
-            x0, y0, last = p.x.copy(), p.y.copy(), m.sorts
-        moved = np.sqrt(np.max((p.x - x0) ** 2 + (p.y - y0) ** 2))
-        assert moved <= 0.5 * m.skin, f"step {m.steps}: lists kept after a move of {moved / m.skin:.2f} skin"
-        pairs = cKDTree(np.c_[p.x, p.y]).query_pairs(2 * m.h * (1 - 1e-9), output_type="ndarray")
-        rows = np.repeat(np.arange(n), m.nbr_count)
-        cols = np.concatenate([m.nbr[i, :m.nbr_count[i]] for i in range(n)])
-        listed = rows * n + cols
-        within = np.r_[pairs[:, 0] * n + pairs[:, 1], pairs[:, 1] * n + pairs[:, 0]]
-        assert np.all(np.isin(within, listed)), f"step {m.steps}: a pair within 2h is not listed"
-        m.advance(dt)
-    assert m.lists_kept - kept > 0 and m.sorts - sorts > 0
-
-
 def test_a_run_records_the_commit_it_started_from(load_case, tmp_path, monkeypatch):
     """An edit of the checkout while a case runs does not change what ran: run.nc names
     the commit (and cleanliness) of the start, not of the last write."""

@@ -63,22 +63,6 @@ def sort_by_cell(x, y, kind, x0, y0, inv_s, ncx, ncy, cell_of, cell_start, cell_
             cell_of[k] = c
 
 
-@njit(cache=True)
-def largest_displacement(x, y, x_ref, y_ref):
-    """The largest distance (m) of a particle from where it stood at the last sort; inf if
-    a reference is not finite (no reference kept), so that the caller re-sorts."""
-    d2max = 0.0
-    for i in range(x.shape[0]):
-        dx = x[i] - x_ref[i]
-        dy = y[i] - y_ref[i]
-        d2 = dx * dx + dy * dy
-        if not d2 <= d2max:  # NaN too
-            d2max = d2
-            if not d2 < np.inf:
-                return np.inf
-    return np.sqrt(d2max)
-
-
 @njit(cache=True, parallel=True)
 def permute_rows(a, order, scratch):
     """a[:, k] <- a[:, order[k]] for a 2D (fields, particles) array, through scratch."""
