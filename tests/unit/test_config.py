@@ -87,11 +87,11 @@ def test_cli_check_counts_the_particles_and_steps_a_run_would_take(capsys):
     assert cli.main(["check", str(CASES / "still_water.yaml"), "--set", "numerics.dx=0.04",
                      "--set", "numerics.relaxation_time=0", "--threads", "1"]) == 0
     out = capsys.readouterr().out
-    c = Model(config.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.04}})).p.counts()
+    scene = config.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.04}})
+    c = Model(scene).p.counts()
     assert f"particles: {c['total']} (fluid {c['fluid']}, wall {c['wall']}," in out
     dt, steps = re.search(r"first dt = (\S+) s; about (\d+) steps for (\S+) s", out).group(1, 2)
-    duration = config.load(CASES / "still_water.yaml").run.duration
-    assert abs(int(steps) - duration / float(dt)) <= 1
+    assert abs(int(steps) - scene.run.duration / float(dt)) <= 1
     rest, low, high = map(float, re.search(r"estimated wall time (\d+) s from rest, (\d+)-(\d+) s", out).groups())
     assert rest <= low <= high
 
