@@ -92,6 +92,9 @@ def make_study(study, dims, coords, points, cases, fixed_mask=None, nt=6):
     tension_max[fixed_mask] = np.nan
     data["tension_max"] = (p + ("line",), tension_max, {"units": "N m-1", "long_name": "peak tension"})
     data["tension_mean"] = (p + ("line",), tension_max - 40, {"units": "N m-1", "long_name": "mean tension"})
+    data["tension_peak_mean"] = (p + ("line",), tension_max - 10, {"units": "N m-1", "long_name": "period peaks"})
+    data["tension_amplitude_1"] = (p + ("line",), tension_max - 160, {"units": "N m-1", "long_name": "amplitude"})
+    data["tension_wave_fraction"] = (p + ("line",), tension_max / 1000, {"units": "1", "long_name": "fraction"})
     t = np.linspace(0.0, 1.0, nt)
     wave = 0.04 * np.cos(2 * np.pi * t)
     data["elevation"] = (p + ("time", "gauge"), np.broadcast_to(wave[:, None], shape + (nt, 5)).copy(),
@@ -223,6 +226,10 @@ def test_density_table_carries_motion_ranges_and_both_line_tensions(tmp_path):
     df = ts.table_density(density_study(), tmp_path / "d.csv", tmp_path / "d.md")
     np.testing.assert_allclose(df.sway_range_m, df.sway_max_m - df.sway_min_m)
     assert (df.tension_max_seaward_N_m == 180).all() and (df.tension_max_leeward_N_m == 150).all()
+    # each statistic in its own column, per line, in the study's order (no mix-up of lines)
+    assert (df.tension_mean_seaward_N_m == 140).all() and (df.tension_mean_leeward_N_m == 110).all()
+    assert (df.tension_amplitude_1_seaward_N_m == 20).all() and (df.tension_peak_mean_leeward_N_m == 140).all()
+    assert (df.tension_wave_fraction_seaward == 0.18).all() and (df.tension_wave_fraction_leeward == 0.15).all()
     assert df.paper_mass_kg.tolist() == [37.8, 51.98, 66.15]
 
 

@@ -24,6 +24,15 @@ LEEWARD = ("W3", "W4")
 GAUGES = SEAWARD + LEEWARD
 PROBES = ("P1", "P2", "P3", "P4", "P5", "P6")
 LINES = ("seaward", "leeward")
+# what analyse_case reports of each line's tension in the window: (units, long_name)
+TENSION_STATISTICS = {
+    "tension_max": ("N/m", "largest line tension in the window"),
+    "tension_mean": ("N/m", "mean line tension in the window"),
+    "tension_peak_mean": ("N/m", "mean over the window's whole periods of each period's largest line tension"),
+    "tension_amplitude_1": ("N/m", "first-harmonic amplitude of the line tension in the window"),
+    "tension_wave_fraction": ("1", "fraction of the line tension's variance in the window at the wave's first "
+                                   "three harmonics (the rest: the body's ringing on its stiff lines)"),
+}
 
 
 def steady_times(paddle_x, body_seaward_x, gauge_x, period, depth, ramp_periods):
@@ -61,16 +70,26 @@ def _gauge(run, name):
     return run.elevation.sel(gauge=name).values
 
 
+def _period_masks(t, period, window, *series):
+    """One boolean mask per whole period of the window, from its start: the samples of
+    that period where every one of the series is finite."""
+    t0, t1 = window
+    n = int(math.floor((t1 - t0) / period + 1e-9))
+    finite = np.ones(t.shape, dtype=bool)
+    for x in series:
+        finite &= np.isfinite(x)
+    return [(t >= t0 + j * period) & (t < t0 + (j + 1) * period) & finite for j in range(n)]
+
+
 def _heave_troughs(t, heave, sway, period, window):
     """Mean over the steady periods of the lowest heave while sway is above its mean
     (the crest phase: the paper's first trough) and while it is below (second trough)."""
-    t0, t1 = window
-    n = int(math.floor((t1 - t0) / period + 1e-9))
+    t0, _ = window
+    masks = _period_masks(t, period, window, heave)
     crest, trough = [], []
-    sel = (t >= t0) & (t < t0 + n * period)
+    sel = (t >= t0) & (t < t0 + len(masks) * period)
     mean_sway = np.nanmean(sway[sel]) if sel.any() else np.nan
-    for j in range(n):
-        m = (t >= t0 + j * period) & (t < t0 + (j + 1) * period) & np.isfinite(heave)
+    for m in masks:
         up, down = m & (sway >= mean_sway), m & (sway < mean_sway)
         if up.any():
             crest.append(heave[up].min())
@@ -78,6 +97,37 @@ def _heave_troughs(t, heave, sway, period, window):
             trough.append(heave[down].min())
     mean = lambda v: float(np.mean(v)) if v else np.nan  # noqa: E731
     return mean(crest), mean(trough)
+
+
+def period_peaks(t, x, period, window):
+    """The largest value of x (a line tension, N/m) in each whole period of the window.
+
+    Their mean is the wave-by-wave peak a design reads from a regular-wave test; the one
+    largest sample of the window (tension_max) is set by the sharpest spike of particle
+    noise instead, and moves by hundreds of N/m between reruns (README, results/quick)."""
+    return np.array([float(x[m].max()) for m in _period_masks(t, period, window, x) if m.any()])
+
+
+def tension_statistics(t, tension, period, window):
+    """The statistics of TENSION_STATISTICS for one line's tension series (N/m) at times t
+    (s) over the steady window (t0, t1).
+
+    The largest sample and the mean take every sample with t0 <= t <= t1; the period peaks
+    and the harmonic fit (harmonics 1-3, least squares) take the window's whole periods.
+    The wave fraction is sum_n A_n^2 / 2 over the variance of those samples: in the
+    study's cases most of the rest is the body heaving on its two stiff lines (kt = 1e6
+    N/m) at 7-20 Hz, rung up by the particle noise (README, results/quick)."""
+    t0, t1 = window
+    sel = (t >= t0) & (t <= t1)
+    out = {"tension_max": float(np.nanmax(tension[sel])), "tension_mean": float(np.nanmean(tension[sel]))}
+    peaks = period_peaks(t, tension, period, window)
+    out["tension_peak_mean"] = float(peaks.mean()) if peaks.size else float("nan")
+    fit = harmonic(t, tension, period, window=window, n_harmonics=3)
+    out["tension_amplitude_1"] = float(fit.amplitude[0])
+    w = (t >= fit.window[0]) & (t < fit.window[1]) & np.isfinite(tension)
+    variance = float(np.var(tension[w]))
+    out["tension_wave_fraction"] = float(0.5 * np.sum(fit.amplitude ** 2) / variance) if variance > 0 else float("nan")
+    return out
 
 
 def analyse_case(run, scene, wave_height=None, window=None):
@@ -107,8 +157,7 @@ def analyse_case(run, scene, wave_height=None, window=None):
     nan = float("nan")
     motion = dict(sway_max=nan, sway_min=nan, roll_max=nan, roll_min=nan, heave_max=nan,
                   heave_trough_crest=nan, heave_trough_trough=nan)
-    tension_max = np.full(len(LINES), nan)
-    tension_mean = np.full(len(LINES), nan)
+    tension = {k: np.full(len(LINES), nan) for k in TENSION_STATISTICS}
     if floating:
         sel = (t >= window[0]) & (t <= window[1])
         sway = run["sway"].isel(body=0).values
@@ -121,8 +170,9 @@ def analyse_case(run, scene, wave_height=None, window=None):
         if "line_tension" in run:
             for j, name in enumerate(LINES):
                 if name in run.line.values:
-                    x = run.line_tension.sel(line=name).values[sel]
-                    tension_max[j], tension_mean[j] = float(np.nanmax(x)), float(np.nanmean(x))
+                    stats = tension_statistics(t, run.line_tension.sel(line=name).values, T, window)
+                    for k in TENSION_STATISTICS:
+                        tension[k][j] = stats[k]
     from ..scene import represented_bounds
     x0, x1, y0, y1 = represented_bounds(scene, 0)
     m, rad, one = "m", "rad", "1"
@@ -155,8 +205,8 @@ def analyse_case(run, scene, wave_height=None, window=None):
     ds = xr.Dataset(coords={"line": list(LINES)})
     for k, (v, unit, long_name) in scalars.items():
         ds[k] = xr.DataArray(float(v), attrs={"units": unit, "long_name": long_name})
-    ds["tension_max"] = xr.DataArray(tension_max, dims="line", attrs={"units": "N/m", "long_name": "largest line tension in the window"})
-    ds["tension_mean"] = xr.DataArray(tension_mean, dims="line", attrs={"units": "N/m", "long_name": "mean line tension in the window"})
+    for k, (unit, long_name) in TENSION_STATISTICS.items():
+        ds[k] = xr.DataArray(tension[k], dims="line", attrs={"units": unit, "long_name": long_name})
     ds["spacing_warning"] = xr.DataArray(two.warning, attrs={"long_name": "two-point spacing warning (W1-W2)"})
     ds["spacing_warning_3g"] = xr.DataArray(three.warning, attrs={"long_name": "three-gauge layout warning"})
     ds.attrs.update(_case_attrs(run, scene, H))
@@ -185,7 +235,7 @@ def _short_record(run, scene, H, window):
     for k in _SCALARS:
         ds[k] = xr.DataArray(nan)
     ds["window_start"], ds["window_end"] = xr.DataArray(float(window[0])), xr.DataArray(float(window[1]))
-    for k in ("tension_max", "tension_mean"):
+    for k in TENSION_STATISTICS:
         ds[k] = xr.DataArray(np.full(len(LINES), nan), dims="line")
     ds["spacing_warning"] = xr.DataArray("")
     ds["spacing_warning_3g"] = xr.DataArray("")

@@ -383,9 +383,19 @@ def density_frame(density):
         "roll_max_rad": roll_max,
         "roll_min_rad": roll_min,
         "roll_range_rad": roll_max - roll_min,
-        "tension_max_seaward_N_m": _values(sub, "tension_max", line="seaward"),
-        "tension_max_leeward_N_m": _values(sub, "tension_max", line="leeward"),
+        **_tension_columns(sub),
     })
+
+
+# the line-tension statistics of analysis.study.TENSION_STATISTICS as table columns
+_TENSION_COLUMNS = (("tension_mean", "N_m"), ("tension_amplitude_1", "N_m"), ("tension_peak_mean", "N_m"),
+                    ("tension_max", "N_m"), ("tension_wave_fraction", ""))
+
+
+def _tension_columns(sub):
+    """Per line, the tension statistics of each case (N/m; the wave fraction in 1)."""
+    return {f"{var}_{line}" + (f"_{unit}" if unit else ""): _values(sub, var, line=line)
+            for var, unit in _TENSION_COLUMNS for line in ("seaward", "leeward")}
 
 
 def table_density(density, csv_path, md_path):
@@ -399,7 +409,14 @@ def table_density(density, csv_path, md_path):
             "Ct1 = Ht1 / 8 cm; sway and roll extremes from the initial position (m, rad) and their "
             "ranges max - min; heave_trough_crest / heave_trough_trough: mean over steady periods of "
             "the lowest heave in the half period with sway above / below its mean (the paper's first "
-            "and second heave troughs, m); tension_max: peak line tension per metre width (N/m). "
+            "and second heave troughs, m). Line tensions per metre width (N/m) over the steady window: "
+            "tension_mean, the first-harmonic amplitude tension_amplitude_1, tension_peak_mean (the mean "
+            "over whole periods of each period's largest tension) and tension_max (the one largest "
+            "sample); tension_wave_fraction is the share of the tension's variance at the wave's first "
+            "three harmonics. The rest is the body heaving on its two stiff lines (kt = 1e6 N/m) at "
+            "about 10 Hz, rung up by the particle noise: it sets the peaks, so tension_max moves by "
+            "hundreds of N/m between reruns of a case while tension_mean and tension_amplitude_1 move "
+            "by a few per cent (README, results/quick). "
             "The text of Fig. 14 names 700 kg/m3 twice; the three densities are 400, 550, 700 (Table 3).")
     return _write(df, src, "Density study: waves, motions and line tensions against body density",
                   text, csv_path, md_path, ds=density)
