@@ -31,7 +31,8 @@ TENSION_STATISTICS = {
     "tension_peak_mean": ("N/m", "mean over the window's whole periods of each period's largest line tension"),
     "tension_amplitude_1": ("N/m", "first-harmonic amplitude of the line tension in the window"),
     "tension_wave_fraction": ("1", "fraction of the line tension's variance in the window at the wave's first "
-                                   "three harmonics (the rest: the body's ringing on its stiff lines)"),
+                                   "three harmonics (the rest: high-frequency noise of the body's load on its "
+                                   "stiff lines)"),
 }
 
 
@@ -114,9 +115,10 @@ def tension_statistics(t, tension, period, window):
 
     The largest sample and the mean take every sample with t0 <= t <= t1; the period peaks
     and the harmonic fit (harmonics 1-3, least squares) take the window's whole periods.
-    The wave fraction is sum_n A_n^2 / 2 over the variance of those samples: in the
-    study's cases most of the rest is the body heaving on its two stiff lines (kt = 1e6
-    N/m) at 7-20 Hz, rung up by the particle noise (README, results/quick)."""
+    The wave fraction is sum_n A_n^2 / 2 over the variance of those samples.  In the
+    study's cases the rest is broadband noise above 4 Hz: sub-millimetre jitter of the body
+    in the particles' load, which lines of kt = 1e6 N/m turn into hundreds of N/m
+    (README, results/quick, "line tensions")."""
     t0, t1 = window
     sel = (t >= t0) & (t <= t1)
     out = {"tension_max": float(np.nanmax(tension[sel])), "tension_mean": float(np.nanmean(tension[sel]))}

@@ -413,10 +413,10 @@ def table_density(density, csv_path, md_path):
             "tension_mean, the first-harmonic amplitude tension_amplitude_1, tension_peak_mean (the mean "
             "over whole periods of each period's largest tension) and tension_max (the one largest "
             "sample); tension_wave_fraction is the share of the tension's variance at the wave's first "
-            "three harmonics. The rest is the body heaving on its two stiff lines (kt = 1e6 N/m) at "
-            "about 10 Hz, rung up by the particle noise: it sets the peaks, so tension_max moves by "
-            "hundreds of N/m between reruns of a case while tension_mean and tension_amplitude_1 move "
-            "by a few per cent (README, results/quick). "
+            "three harmonics. The rest is broadband noise above 4 Hz (sub-millimetre jitter of the body in "
+            "the particles' load, which the lines' kt = 1e6 N/m turns into hundreds of N/m): it sets the "
+            "peaks, so read the tension by tension_mean and tension_amplitude_1 (README, results/quick, "
+            "\"line tensions\"). "
             "The text of Fig. 14 names 700 kg/m3 twice; the three densities are 400, 550, 700 (Table 3).")
     return _write(df, src, "Density study: waves, motions and line tensions against body density",
                   text, csv_path, md_path, ds=density)
