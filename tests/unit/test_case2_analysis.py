@@ -114,6 +114,13 @@ def test_without_reference_rmse_is_nan_and_the_paper_values_are_kept(scene):
             assert abs(s.loc[q, "height_1_over_H"] - 2 * AMPLITUDE[column] / H) < 1e-9
     assert abs(s.loc["mooring_seaward", "mean_minus_pretension"]) < 1e-9
     assert s.loc["mooring_leeward", "slack_fraction"] == 0.0
+    np.testing.assert_allclose(s.wave_fraction.values, 1.0, atol=1e-9)  # nothing but the wave
+    # a 10 Hz oscillation of 6 N/m on a line (the noise of the body's load): its share of the variance
+    noisy = synthetic_run(t, lambda c, t: _series(c, t) + (6.0 * np.sin(2 * np.pi * 10.0 * t)
+                                                            if c == "mooring_seaward" else 0.0))
+    s = rmse_table(noisy, scene, None, (4.0, 10.0))[1].set_index("quantity")
+    assert s.loc["mooring_seaward", "wave_fraction"] == pytest.approx(9.0**2 / (9.0**2 + 6.0**2), rel=1e-9)
+    assert s.loc["mooring_leeward", "wave_fraction"] == pytest.approx(1.0, abs=1e-9)
     # a run shorter than the window: its last period, as in case 1
     t_short = np.round(np.arange(0.0, 4.0, 0.01), 10)
     table, _ = rmse_table(synthetic_run(t_short), scene, None, (8.0, 20.0))

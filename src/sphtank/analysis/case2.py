@@ -332,7 +332,10 @@ def rmse_table(run, scene_or_H, reference, window, period=None, paper=PAPER_TABL
       over the whole periods of the window; in the series' unit), phase_1_rad (phase of
       the first harmonic, cos(w t - phi) convention), height_1_over_H (2 amplitude_1 / H,
       m/m rows only), pretension (N/m, lines), mean_minus_pretension (N/m, lines),
-      slack_fraction (fraction of window samples with zero tension, lines), note.
+      slack_fraction (fraction of window samples with zero tension, lines), wave_fraction
+      (the share of the series' variance at the wave's first three harmonics: the rest is
+      what a regular wave does not explain, in the lines mostly the noise of the body's
+      particle load above 4 Hz), note.
     Both frames carry attrs window (the window used), wave_height_m, period_s and
     reference (Reference.describe() or the NO_REFERENCE note).
     """
@@ -376,7 +379,7 @@ def _sph_row(run, quantity, column, unit, per_H, t, x, H, T, window):
            "maximum": float(np.max(xs)) if xs.size else math.nan,
            "amplitude_1": math.nan, "amplitude_2": math.nan, "phase_1_rad": math.nan,
            "height_1_over_H": math.nan, "pretension": math.nan, "mean_minus_pretension": math.nan,
-           "slack_fraction": math.nan, "note": ""}
+           "slack_fraction": math.nan, "wave_fraction": math.nan, "note": ""}
     if T:
         try:
             fit = harmonic(t, x, T, window=window, n_harmonics=2)
@@ -384,6 +387,7 @@ def _sph_row(run, quantity, column, unit, per_H, t, x, H, T, window):
                        phase_1_rad=float(fit.phase[0]))
             if per_H:
                 row["height_1_over_H"] = 2.0 * float(fit.amplitude[0]) / H
+            row["wave_fraction"] = _wave_fraction(t, x, T, window)
         except ValueError as e:
             row["note"] = f"no harmonic fit: {e}"
     else:
@@ -393,6 +397,15 @@ def _sph_row(run, quantity, column, unit, per_H, t, x, H, T, window):
         row.update(pretension=t0, mean_minus_pretension=row["mean"] - t0,
                    slack_fraction=float(np.mean(xs <= 0.0)) if xs.size else math.nan)
     return row
+
+
+def _wave_fraction(t, x, T, window):
+    """The share of the series' variance over the window's whole periods that its first
+    three harmonics carry (1 for a steady periodic series up to its third harmonic)."""
+    fit = harmonic(t, x, T, window=window, n_harmonics=3)
+    w = (t >= fit.window[0]) & (t < fit.window[1]) & np.isfinite(x)
+    variance = float(np.var(x[w]))
+    return float(0.5 * np.sum(fit.amplitude ** 2) / variance) if variance > 0.0 else math.nan
 
 
 # --------------------------------------------------------------------------- spectrum

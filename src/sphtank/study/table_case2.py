@@ -34,7 +34,10 @@ def write(run, scene, reference, window, csv_path, md_path):
           "What SPH gives over the window without the experiment: mean, range, first and second "
           "harmonic amplitude (least squares over whole periods) in the series' unit, "
           "height_1_over_H = 2 amplitude_1 / H, and for the lines the pretension, the mean less "
-          "the pretension and the fraction of samples with a slack line.\n\n"
+          "the pretension and the fraction of samples with a slack line; wave_fraction is the share "
+          "of the series' variance at the wave's first three harmonics (in the lines the rest is "
+          "mostly broadband noise above 4 Hz of the body's particle load, which kt = 1e6 N/m "
+          "turns into hundreds of N/m: read the tension by its mean and amplitude_1).\n\n"
           + sph.to_markdown(index=False, floatfmt=".4g") + "\n")
     md += provenance_details(provenance_comment(run.attrs, prefix="").splitlines(), code=True)
     write_text(md, md_path)
