@@ -50,7 +50,7 @@ from typing import NamedTuple
 import numpy as np
 import pandas as pd
 
-from .harmonics import clip_to_record, harmonic
+from .harmonics import clip_to_record, harmonic, wave_fraction
 
 ROOT = Path(__file__).resolve().parents[3]
 REFERENCE_DIR = ROOT / "config" / "reference" / "peng2013"
@@ -387,7 +387,7 @@ def _sph_row(run, quantity, column, unit, per_H, t, x, H, T, window):
                        phase_1_rad=float(fit.phase[0]))
             if per_H:
                 row["height_1_over_H"] = 2.0 * float(fit.amplitude[0]) / H
-            row["wave_fraction"] = _wave_fraction(t, x, T, window)
+            row["wave_fraction"] = wave_fraction(t, x, T, window=window)[0]
         except ValueError as e:
             row["note"] = f"no harmonic fit: {e}"
     else:
@@ -397,15 +397,6 @@ def _sph_row(run, quantity, column, unit, per_H, t, x, H, T, window):
         row.update(pretension=t0, mean_minus_pretension=row["mean"] - t0,
                    slack_fraction=float(np.mean(xs <= 0.0)) if xs.size else math.nan)
     return row
-
-
-def _wave_fraction(t, x, T, window):
-    """The share of the series' variance over the window's whole periods that its first
-    three harmonics carry (1 for a steady periodic series up to its third harmonic)."""
-    fit = harmonic(t, x, T, window=window, n_harmonics=3)
-    w = (t >= fit.window[0]) & (t < fit.window[1]) & np.isfinite(x)
-    variance = float(np.var(x[w]))
-    return float(0.5 * np.sum(fit.amplitude ** 2) / variance) if variance > 0.0 else math.nan
 
 
 # --------------------------------------------------------------------------- spectrum

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["HarmonicFit", "harmonic"]
+__all__ = ["HarmonicFit", "harmonic", "wave_fraction"]
 
 
 @dataclass(frozen=True)
@@ -165,6 +165,20 @@ def harmonic(t, eta, period, window=None, n_harmonics=2):
         n_samples=int(ts.size),
         n_dropped=n_dropped,
     )
+
+
+def wave_fraction(t, x, period, window=None, n_harmonics=3):
+    """The share of the variance of x over the window's whole periods (harmonic's trimming)
+    that its first n_harmonics harmonics carry: sum_n A_n^2 / 2 over the variance of the
+    samples fitted, 1 for a series that is periodic up to that harmonic.  Returns
+    (fraction, fit); the fraction is NaN for a constant series."""
+    fit = harmonic(t, x, period, window=window, n_harmonics=n_harmonics)
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float)
+    used = (t >= fit.window[0]) & (t < fit.window[1]) & np.isfinite(x)
+    variance = float(np.var(x[used]))
+    fraction = float(0.5 * np.sum(fit.amplitude ** 2) / variance) if variance > 0.0 else float("nan")
+    return fraction, fit
 
 
 def trough_period(t, y, t_min=0.0):

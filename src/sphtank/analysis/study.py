@@ -16,7 +16,7 @@ import numpy as np
 import xarray as xr
 
 from ..theory import linear_waves
-from .harmonics import harmonic
+from .harmonics import harmonic, wave_fraction
 from .reflection import energy_fluxes, goda_suzuki, mansard_funke
 
 SEAWARD = ("W1", "Wm", "W2")
@@ -124,11 +124,8 @@ def tension_statistics(t, tension, period, window):
     out = {"tension_max": float(np.nanmax(tension[sel])), "tension_mean": float(np.nanmean(tension[sel]))}
     peaks = period_peaks(t, tension, period, window)
     out["tension_peak_mean"] = float(peaks.mean()) if peaks.size else float("nan")
-    fit = harmonic(t, tension, period, window=window, n_harmonics=3)
+    out["tension_wave_fraction"], fit = wave_fraction(t, tension, period, window=window)
     out["tension_amplitude_1"] = float(fit.amplitude[0])
-    w = (t >= fit.window[0]) & (t < fit.window[1]) & np.isfinite(tension)
-    variance = float(np.var(tension[w]))
-    out["tension_wave_fraction"] = float(0.5 * np.sum(fit.amplitude ** 2) / variance) if variance > 0 else float("nan")
     return out
 
 
