@@ -103,9 +103,9 @@ def _heave_troughs(t, heave, sway, period, window):
 def period_peaks(t, x, period, window):
     """The largest value of x (a line tension, N/m) in each whole period of the window.
 
-    Their mean is the wave-by-wave peak a design reads from a regular-wave test; the one
-    largest sample of the window (tension_max) is set by the sharpest spike of particle
-    noise instead, and moves by hundreds of N/m between reruns (README, results/quick)."""
+    Their mean (the wave-by-wave peak of a regular-wave test) moves by 1/N of one spike
+    where the window's largest sample (tension_max) takes all of it; in the study's cases
+    both follow the noise of the body's load (README, results/quick, "line tensions")."""
     return np.array([float(x[m].max()) for m in _period_masks(t, period, window, x) if m.any()])
 
 
