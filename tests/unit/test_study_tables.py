@@ -286,6 +286,25 @@ def test_density_check_not_reproduced_when_ht1_rises_or_a_motion_shrinks(ht, swa
     assert ts.density_check(DENSITY, ht, sway, roll).verdict == NOT_REPRODUCED
 
 
+def test_a_verdict_states_the_margin_it_turns_on():
+    # reproduced: Hr 7 at 10 cm against 6 at 15 cm turns on 1/7; Ht1 0.3 against 2 on 0.85
+    c = ts.floating_immersion_check(D1, [5, 5, 4, 5, 7, 6], [3, 4, 4, 3, 0.3, 2])
+    assert c.margins["argmax Hr at d1 = 0.1 m"] == pytest.approx(1 / 7)
+    assert c.margins["argmin Ht1 at d1 = 0.1 m"] == pytest.approx(1.7 / 2)
+    assert c.margin == pytest.approx(1 / 7)  # one part turning turns the verdict
+    # not reproduced: the sway range falls from 62 to 61 mm (1/62), the roll range from 0.135 to 0.13
+    c = ts.density_check(DENSITY, [3, 2, 1], [0.049, 0.062, 0.061], [0.105, 0.135, 0.13])
+    assert c.verdict == NOT_REPRODUCED
+    assert c.margins["sway range increases"] == pytest.approx(1 / 62)
+    assert c.margins["Ht1 decreases"] == pytest.approx(1 / 3)  # holds: its smallest relative step, 3 -> 2
+    assert c.margin == pytest.approx(0.005 / 0.135)  # every failed part has to turn: the larger
+    # an argmin off its point: the margin is how far the point's Ht1 is above the minimum
+    c = ts.relative_length_check(RELATIVE_LENGTH, [1, 3, 5, 6, 7, 5.5, 4], [7, 5, 2, 1.5, 0.5, 2.5, 3])
+    assert c.margins["argmin Ht1 near lf/L = 0.4"] == pytest.approx(1.0 / 1.5)
+    assert ts.fixed_immersion_check(D1, [6, 4.8, 3.5, 2.4, 1.5, 1.2], [1.5, 0.6, 1.7, 3, 4.3, 6]).margin \
+        == pytest.approx(0.9 / 1.5)  # the trend part has no margin; Ht1 0.6 against 1.5
+
+
 @pytest.mark.parametrize("check, args", [
     (ts.floating_immersion_check, (D1, [5, 5, 4, 5, np.nan, 6], [3, 4, 4, 3, 0.3, 2])),
     (ts.fixed_immersion_check, (D1, [6, 4.8, 3.5, 2.4, 1.5, 1.2], [np.nan] * 6)),

@@ -426,11 +426,53 @@ def table_density(density, csv_path, md_path):
 
 @dataclass(frozen=True)
 class Check:
-    """A conclusion's test on one set of numbers: verdict, what the numbers showed, and the
-    outcome of each part of the test."""
+    """A conclusion's test on one set of numbers: verdict, what the numbers showed, the
+    outcome of each part of the test and, per part, its margin: the relative difference
+    (a fraction) of the two numbers whose order decides that part, so the least change of
+    one number that would turn it (NaN for the trend of conclusion 2)."""
     verdict: str
     found: str
     parts: dict = field(default_factory=dict)
+    margins: dict = field(default_factory=dict)
+
+    @property
+    def margin(self) -> float:
+        """What the verdict turns on: for 'reproduced' the smallest part margin (one part
+        turning turns the verdict), for 'not reproduced' the largest margin among the
+        failed parts (all of them have to turn); NaN when undecided or unknown."""
+        if self.verdict == REPRODUCED:
+            values = [m for m in self.margins.values() if np.isfinite(m)]
+            return min(values) if values else float("nan")
+        if self.verdict == NOT_REPRODUCED:
+            failed = [self.margins.get(k, float("nan")) for k, ok in self.parts.items() if not ok]
+            return float("nan") if not failed or not np.all(np.isfinite(failed)) else max(failed)
+        return float("nan")
+
+
+def _gap(a, b):
+    """|a - b| relative to the larger magnitude of the two."""
+    scale = max(abs(float(a)), abs(float(b)))
+    return abs(float(a) - float(b)) / scale if scale > 0 else 0.0
+
+
+def _extreme_margin(y, target, largest=True):
+    """The margin of 'the max (min) of y is at index target': y[target] against the best of
+    the others where it holds, the extreme against y[target] where it does not."""
+    y = np.asarray(y, dtype=float)
+    others = np.delete(y, target)
+    best = others.max() if largest else others.min()
+    holds = y[target] >= best if largest else y[target] <= best
+    return _gap(y[target], best if holds else (y.max() if largest else y.min()))
+
+
+def _monotone_margin(y, increasing):
+    """The margin of 'y changes strictly in one direction': the smallest relative step
+    where every step goes that way, else the largest relative step that goes the other."""
+    y = np.asarray(y, dtype=float)
+    steps = np.diff(y)
+    gaps = np.array([_gap(a, b) for a, b in zip(y[:-1], y[1:])])
+    wrong = steps <= 0 if increasing else steps >= 0
+    return float(gaps[wrong].max()) if wrong.any() else float(gaps.min())
 
 
 def _sorted(x, *ys):
@@ -449,8 +491,8 @@ def _undecided(x, *ys, need=()):
     return f"no point at {', '.join(f'{v:g}' for v in missing)}" if missing else ""
 
 
-def _decided(parts, found):
-    return Check(REPRODUCED if all(parts.values()) else NOT_REPRODUCED, found, parts)
+def _decided(parts, found, margins=None):
+    return Check(REPRODUCED if all(parts.values()) else NOT_REPRODUCED, found, parts, dict(margins or {}))
 
 
 def _rises(x, y, decreasing=True):
@@ -467,9 +509,11 @@ def floating_immersion_check(d1, reflected_height, transmitted_height_1, at=0.10
     if reason:
         return Check(UNDECIDED, reason)
     d_hr, d_ht = d1[np.argmax(hr)], d1[np.argmin(ht)]
-    parts = {f"argmax Hr at d1 = {at:g} m": bool(np.isclose(d_hr, at, atol=_ATOL_M)),
-             f"argmin Ht1 at d1 = {at:g} m": bool(np.isclose(d_ht, at, atol=_ATOL_M))}
-    return _decided(parts, f"argmax Hr at d1 = {d_hr:g} m, argmin Ht1 at d1 = {d_ht:g} m")
+    i = int(np.argmin(np.abs(d1 - at)))
+    k_hr, k_ht = f"argmax Hr at d1 = {at:g} m", f"argmin Ht1 at d1 = {at:g} m"
+    parts = {k_hr: bool(np.isclose(d_hr, at, atol=_ATOL_M)), k_ht: bool(np.isclose(d_ht, at, atol=_ATOL_M))}
+    margins = {k_hr: _extreme_margin(hr, i), k_ht: _extreme_margin(ht, i, largest=False)}
+    return _decided(parts, f"argmax Hr at d1 = {d_hr:g} m, argmin Ht1 at d1 = {d_ht:g} m", margins)
 
 
 def _rank_correlation(x, y):
@@ -498,12 +542,13 @@ def fixed_immersion_check(d1, reflected_height, transmitted_height_1, from_d1=0.
     rho = _rank_correlation(d1[deep], hr[deep])
     falls = rho <= max_rank_correlation and hr[deep][-1] < hr[deep][0]
     d_ht = d1[np.argmin(ht)]
-    parts = {f"Hr falls with d1 for d1 >= {from_d1:g} m": bool(falls),
-             f"argmin Ht1 at d1 = {at:g} m": bool(np.isclose(d_ht, at, atol=_ATOL_M))}
+    k_hr, k_ht = f"Hr falls with d1 for d1 >= {from_d1:g} m", f"argmin Ht1 at d1 = {at:g} m"
+    parts = {k_hr: bool(falls), k_ht: bool(np.isclose(d_ht, at, atol=_ATOL_M))}
+    margins = {k_hr: float("nan"), k_ht: _extreme_margin(ht, int(np.argmin(np.abs(d1 - at))), largest=False)}
     rises = _rises(d1[deep], hr[deep])
     steps = "strictly" if not rises else f"not strictly (rises from d1 = {'; '.join(rises)} m)"
     return _decided(parts, f"Hr for d1 >= {from_d1:g} m: rank correlation {rho:.2f} (trend needs <= "
-                           f"{max_rank_correlation:g}), falls {steps}; argmin Ht1 at d1 = {d_ht:g} m")
+                           f"{max_rank_correlation:g}), falls {steps}; argmin Ht1 at d1 = {d_ht:g} m", margins)
 
 
 def relative_length_check(relative_length, reflected_height, transmitted_height_1, near=0.4, tol=0.05):
@@ -516,10 +561,13 @@ def relative_length_check(relative_length, reflected_height, transmitted_height_
         return Check(UNDECIDED, reason)
     closest = x[np.argmin(np.abs(x - near))]
     x_ht, x_hr = x[np.argmin(ht)], x[np.argmax(hr)]
-    parts = {f"argmin Ht1 near lf/L = {near:g}": bool(np.isclose(x_ht, closest) or abs(x_ht - near) <= tol + 1e-12),
-             "argmax Hr at the argmin of Ht1": bool(np.isclose(x_hr, x_ht))}
+    k_ht, k_hr = f"argmin Ht1 near lf/L = {near:g}", "argmax Hr at the argmin of Ht1"
+    parts = {k_ht: bool(np.isclose(x_ht, closest) or abs(x_ht - near) <= tol + 1e-12),
+             k_hr: bool(np.isclose(x_hr, x_ht))}
+    i_ht = int(np.argmin(ht)) if parts[k_ht] else int(np.argmin(np.abs(x - near)))
+    margins = {k_ht: _extreme_margin(ht, i_ht, largest=False), k_hr: _extreme_margin(hr, int(np.argmin(ht)))}
     return _decided(parts, f"argmin Ht1 at lf/L = {x_ht:.3g}, argmax Hr at lf/L = {x_hr:.3g} "
-                           f"(study point closest to {near:g}: {closest:.3g})")
+                           f"(study point closest to {near:g}: {closest:.3g})", margins)
 
 
 def density_check(density, transmitted_height_1, sway_range, roll_range):
@@ -534,7 +582,10 @@ def density_check(density, transmitted_height_1, sway_range, roll_range):
            "roll range increases": _rises(rho, roll, decreasing=False)}
     failed = [f"{k} fails from {', '.join(v)} kg/m3" for k, v in bad.items() if v]
     found = "; ".join(failed) if failed else "Ht1 decreases and both motion ranges increase with density"
-    return _decided({k: not v for k, v in bad.items()}, found)
+    margins = {"Ht1 decreases": _monotone_margin(ht, increasing=False),
+               "sway range increases": _monotone_margin(sway, increasing=True),
+               "roll range increases": _monotone_margin(roll, increasing=True)}
+    return _decided({k: not v for k, v in bad.items()}, found, margins)
 
 
 # --- conclusions.md ------------------------------------------------------------------------
@@ -561,18 +612,42 @@ TESTS = (
 )
 
 
+# what session 21 measured of one case's run-to-run spread (README, results/quick, "Line
+# tensions"): three runs of each density-study case differing only by 0.5 % in the CFL number
+RUN_TO_RUN = ("one run a case: three runs of each density-study case at dx = 0.02, differing only by "
+              "0.5 % in the CFL number, spread by 1-10 % in Hr, 5-37 % in Ht1 (most where it is "
+              "smallest) and 4-8 % in the sway and roll ranges (README, results/quick, \"Line tensions\")")
+
+
+def _parts_text(check):
+    """'part: yes (margin 6.0 %).' for each part of a check."""
+    def margin(k):
+        m = check.margins.get(k, float("nan"))
+        return f" (margin {100 * m:.1f} %)" if np.isfinite(m) else ""
+    return " ".join(f"{k}: {'yes' if v else 'no'}{margin(k)}." for k, v in check.parts.items())
+
+
+def _margin_text(check):
+    if not np.isfinite(check.margin):
+        return ""
+    return (f"**Margin.** The verdict turns on {100 * check.margin:.1f} %: the least relative change of "
+            f"one number above that would turn it. Set it against the spread of {RUN_TO_RUN}.")
+
+
 def _verdict_block(n, check, numbers, paper_lines):
     lines = [f"## {n}. {STATEMENTS[n - 1]}", "", f"**Test.** {TESTS[n - 1]}", "",
              f"**Ours.** {check.found}."]
     if check.parts:
-        lines.append(" ".join(f"{k}: {'yes' if v else 'no'}." for k, v in check.parts.items()))
+        lines.append(_parts_text(check))
     lines += ["", numbers.to_markdown(index=False, floatfmt=".4g"), "", "**Paper.** " + " ".join(paper_lines), "",
               f"**Verdict: {check.verdict}.**", ""]
+    if _margin_text(check):
+        lines += [_margin_text(check), ""]
     return "\n".join(lines)
 
 
 def _paper_result(label, check):
-    parts = " ".join(f"{k}: {'yes' if v else 'no'}." for k, v in check.parts.items())
+    parts = _parts_text(check)
     text = f"{label}: {check.found}. {parts} Under the same check: {_PAPER_WORDS[check.verdict]}."
     if check.verdict == NOT_REPRODUCED:
         text += (f" The paper's own numbers in {label} do not satisfy this test of its conclusion; "
@@ -633,6 +708,7 @@ def conclusions(immersion, length, density, md_path):
         "test": TESTS,
         "sph_result": [c.found for c in checks],
         "verdict": [c.verdict for c in checks],
+        "margin_pct": [100 * c.margin for c in checks],
         "paper_result": [" ".join(t for t in p if t) for p in paper_text],
         "paper_verdict": paper_verdicts,
     })
@@ -648,7 +724,11 @@ def conclusions(immersion, length, density, md_path):
         "the same test is run on them to show what it demands of the paper itself (conclusion 2 is "
         "read as a trend because the paper's Table 6 is not strictly monotone; see its test). "
         + _spacing_text(immersion) + "\n\n"
-        + summary[["conclusion", "verdict", "paper_verdict", "sph_result"]].to_markdown(index=False) + "\n\n")
+        "margin_pct is what each verdict turns on (the least relative change of one of our numbers "
+        "that would turn it, in %; see each conclusion's Margin): set it against the run-to-run spread of "
+        + RUN_TO_RUN + ".\n\n"
+        + summary[["conclusion", "verdict", "margin_pct", "paper_verdict", "sph_result"]]
+        .to_markdown(index=False, floatfmt=".3g") + "\n\n")
     body = "\n".join(_verdict_block(n, c, num, p) for n, (c, num, p)
                      in enumerate(zip(checks, numbers, paper_text), start=1))
     write_text(head + body, md_path)
