@@ -614,9 +614,10 @@ TESTS = (
 
 # what session 21 measured of one case's run-to-run spread (README, results/quick, "Line
 # tensions"): three runs of each density-study case differing only by 0.5 % in the CFL number
-RUN_TO_RUN = ("one run a case: three runs of each density-study case at dx = 0.02, differing only by "
-              "0.5 % in the CFL number, spread by 1-10 % in Hr, 5-37 % in Ht1 (most where it is "
-              "smallest) and 4-8 % in the sway and roll ranges (README, results/quick, \"Line tensions\")")
+RUN_TO_RUN = ("the run-to-run spread measured in session 21: three runs of each density-study case at "
+              "dx = 0.02, differing only by 0.5 % in the CFL number, spread by 1-10 % in Hr, 5-37 % in "
+              "Ht1 (most where it is smallest) and 4-8 % in the sway and roll ranges (README, "
+              "results/quick, \"Line tensions\"); a margin within that is not settled by one run a case")
 
 
 def _parts_text(check):
@@ -631,7 +632,7 @@ def _margin_text(check):
     if not np.isfinite(check.margin):
         return ""
     return (f"**Margin.** The verdict turns on {100 * check.margin:.1f} %: the least relative change of "
-            f"one number above that would turn it. Set it against the spread of {RUN_TO_RUN}.")
+            f"one number above that would turn it. Set it against {RUN_TO_RUN}.")
 
 
 def _verdict_block(n, check, numbers, paper_lines):
@@ -725,8 +726,7 @@ def conclusions(immersion, length, density, md_path):
         "read as a trend because the paper's Table 6 is not strictly monotone; see its test). "
         + _spacing_text(immersion) + "\n\n"
         "margin_pct is what each verdict turns on (the least relative change of one of our numbers "
-        "that would turn it, in %; see each conclusion's Margin): set it against the run-to-run spread of "
-        + RUN_TO_RUN + ".\n\n"
+        "that would turn it, in %; see each conclusion's Margin): set it against " + RUN_TO_RUN + ".\n\n"
         + summary[["conclusion", "verdict", "margin_pct", "paper_verdict", "sph_result"]]
         .to_markdown(index=False, floatfmt=".3g") + "\n\n")
     body = "\n".join(_verdict_block(n, c, num, p) for n, (c, num, p)
