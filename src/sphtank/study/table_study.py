@@ -416,7 +416,7 @@ def table_density(density, csv_path, md_path):
             "three harmonics. The rest is broadband noise above 4 Hz (sub-millimetre jitter of the body in "
             "the particles' load, which the lines' kt = 1e6 N/m turns into hundreds of N/m): it sets the "
             "peaks, so read the tension by tension_mean and tension_amplitude_1 (README, results/quick, "
-            "\"line tensions\"). "
+            "\"Line tensions\"). "
             "The text of Fig. 14 names 700 kg/m3 twice; the three densities are 400, 550, 700 (Table 3).")
     return _write(df, src, "Density study: waves, motions and line tensions against body density",
                   text, csv_path, md_path, ds=density)
