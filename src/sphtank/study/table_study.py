@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..analysis.study import LINES, TENSION_STATISTICS
 from ..output import git_commit, provenance_details, write_text
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -387,15 +388,18 @@ def density_frame(density):
     })
 
 
-# the line-tension statistics of analysis.study.TENSION_STATISTICS as table columns
-_TENSION_COLUMNS = (("tension_mean", "N_m"), ("tension_amplitude_1", "N_m"), ("tension_peak_mean", "N_m"),
-                    ("tension_max", "N_m"), ("tension_wave_fraction", ""))
+# the order of analysis.study.TENSION_STATISTICS in the density table
+_TENSION_COLUMNS = ("tension_mean", "tension_amplitude_1", "tension_peak_mean", "tension_max",
+                    "tension_wave_fraction")
 
 
 def _tension_columns(sub):
-    """Per line, the tension statistics of each case (N/m; the wave fraction in 1)."""
-    return {f"{var}_{line}" + (f"_{unit}" if unit else ""): _values(sub, var, line=line)
-            for var, unit in _TENSION_COLUMNS for line in ("seaward", "leeward")}
+    """Per line, the tension statistics of each case, the column named with the unit of
+    TENSION_STATISTICS (N/m; none for the wave fraction, a ratio)."""
+    def suffix(var):
+        unit = TENSION_STATISTICS[var][0]
+        return "" if unit == "1" else "_" + unit.replace("/", "_")
+    return {f"{var}_{line}{suffix(var)}": _values(sub, var, line=line) for var in _TENSION_COLUMNS for line in LINES}
 
 
 def table_density(density, csv_path, md_path):
@@ -642,8 +646,9 @@ def _verdict_block(n, check, numbers, paper_lines):
         lines.append(_parts_text(check))
     lines += ["", numbers.to_markdown(index=False, floatfmt=".4g"), "", "**Paper.** " + " ".join(paper_lines), "",
               f"**Verdict: {check.verdict}.**", ""]
-    if _margin_text(check):
-        lines += [_margin_text(check), ""]
+    margin = _margin_text(check)
+    if margin:
+        lines += [margin, ""]
     return "\n".join(lines)
 
 
