@@ -23,6 +23,7 @@ include: "workflow/rules/benchmark.smk"
 
 # every scene this profile will write is validated before any job runs (common.smk)
 check_case_scenes([*config["engine_cases"], "fixed_box", "peng2013", *STUDY_CASES])
+check_spread_scenes()
 
 
 rule all:

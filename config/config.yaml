@@ -80,6 +80,29 @@ benchmark:
   paper: {dx: [0.04, 0.02, 0.01], vary_at: [0.04, 0.02, 0.01], short_dx: 0.005}
   smoke: {dx: [0.04], vary_at: [], metrics: [hydrostatic, heave_decay]}
 
+# Run-to-run spread (`snakemake --cores 2 spread`: tables/run_to_run_spread; conclusions.md sets
+# each verdict's margin against it).  Each case listed for the profile is rerun once per replica,
+# with the replica's scene change and no snapshots, into spread/<case>/<replica>/, and analysed
+# as the study analyses it.  ASSUMPTION (ours; the paper reports one run a case): the CFL number
+# 0.5 % off, which leaves the physics as it is and moves every time step, as the perturbation.
+# Session 21 measured the quick density study's spread this way by hand (README, results/quick).
+spread:
+  replicas:
+    cfl0.199: {numerics: {cfl: 0.199}}
+    cfl0.201: {numerics: {cfl: 0.201}}
+  cases:    # per profile, study cases by name (the 700 kg/m3 case is in all three studies)
+    paper:  # what conclusions 1, 3 and 4 turn on: lf/L 0.41 and 0.377, 700 and 550 kg/m3 (6 runs, 1.3 h)
+      - study_lf0.63_T1.0_d1_10cm_rho700_floating
+      - study_lf0.63_T1.0_d1_10cm_rho550_floating
+      - study_lf0.58_T1.0_d1_10cm_rho700_floating
+    quick:  # the same and the 400 kg/m3 body: the whole density study (8 runs, about 15 min)
+      - study_lf0.63_T1.0_d1_10cm_rho700_floating
+      - study_lf0.63_T1.0_d1_10cm_rho550_floating
+      - study_lf0.58_T1.0_d1_10cm_rho700_floating
+      - study_lf0.63_T1.0_d1_10cm_rho400_floating
+    smoke:  # the plumbing
+      - study_lf0.63_T1.0_d1_10cm_rho700_floating
+
 # The parameter study (paper Sec. 5, NOTES.md).  Every case is generated from these lists
 # (sphtank.study.cases); a case two studies share (lf 0.63 m, T 1.0 s, d1 10 cm, 700 kg/m3,
 # floating) runs once.  Lengths in m, periods in s, densities in kg/m3.

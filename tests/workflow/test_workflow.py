@@ -23,7 +23,7 @@ from conftest import csv_blocks  # noqa: E402
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
 STUDY_TABLES = ["table4_floating_immersion", "table5_energy_flux", "table6_fixed_vs_floating",
                 "table_length_study", "table_density_study", "fixed_box_pressure", "case2_rmse",
-                "dam_break_front", "still_water_hydrostatics"]
+                "dam_break_front", "still_water_hydrostatics", "run_to_run_spread"]
 FIGURES = ["fig03_fixed_box_pressure", "fig06_case2_elevations", "fig07_case2_spectra",
            "fig08_case2_motions", "fig09_case2_tensions", "fig10_immersion_elevations",
            "fig11_immersion_motions", "fig12_length_reflection_transmission", "fig13_velocity_fields",
@@ -71,6 +71,9 @@ def test_paper_profile_dag_holds_every_case_table_and_figure():
     for fig in FIGURES:
         assert f"results/paper/figures/{fig}.png" in outputs, fig
     assert "results/paper/conclusions.md" in outputs
+    for case in CONFIG["spread"]["cases"]["paper"]:  # the run-to-run spread's reruns
+        for replica in CONFIG["spread"]["replicas"]:
+            assert f"results/paper/spread/{case}/{replica}/analysis.nc" in outputs, (case, replica)
     # a case two studies share runs once
     runs = [o for r, o in jobs if r == "run_case"]
     assert len(runs) == len(set(runs))
@@ -182,6 +185,22 @@ def test_a_bad_config_value_is_named_by_its_key(tmp_path):
     assert r.returncode != 0
     assert "config/config.yaml (with any --configfile/--config) is invalid:\n  " \
            "study.studies.length.pairs[0][1] = -2.0: must be > 0" in r.stdout + r.stderr
+
+
+@pytest.mark.parametrize("key, value, message", [
+    ("cases", ["study_lf9.99_T1.0"], "config spread.cases.quick = ['study_lf9.99_T1.0']: not cases of the study"),
+    ("replicas", {"cfl_bad": {"numerics": {"cfl": -0.2}}}, "config spread.replicas.cfl_bad: invalid scene"),
+])
+def test_a_bad_spread_case_or_replica_stops_the_dag_named_by_its_key(tmp_path, key, value, message):
+    cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    if key == "cases":
+        cfg["spread"]["cases"]["quick"] = value
+    else:
+        cfg["spread"]["replicas"] = value
+    edited = tmp_path / "edited.yaml"
+    edited.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    r = snakemake("-n", "--configfile", str(edited), "--config", "profile=quick")
+    assert r.returncode != 0 and message in r.stdout + r.stderr, (r.stdout + r.stderr)[-2000:]
 
 
 def test_benchmark_target_plans_every_accuracy_run_and_the_stress_table():

@@ -144,3 +144,55 @@ def fixed_box_face_decay(w):
     from sphtank.analysis.fixed_box import profile_face_decay
 
     return profile_face_decay(config["fixed_box"], w.profile)
+
+
+# Run-to-run spread (config spread, sphtank.study.spread): which study cases a profile reruns,
+# and with what.  A replica's scene is its case's case.yaml with the replica's overrides and
+# no snapshots (no figure reads a replica's fields).
+SPREAD = config.get("spread") or {"replicas": {}, "cases": {}}
+
+
+def spread_cases(profile):
+    """The study cases a profile reruns for the spread (config spread.cases.<profile>), checked
+    to be cases of the study: a wrong name stops the DAG, named by its key."""
+    cases = list((SPREAD.get("cases") or {}).get(profile) or [])
+    unknown = [c for c in cases if c not in STUDY_CASES]
+    if unknown:
+        raise ValueError(f"config spread.cases.{profile} = {unknown}: not cases of the study; valid: "
+                         + ", ".join(STUDY_CASES))
+    return cases if SPREAD.get("replicas") else []
+
+
+def replica_overrides(replica):
+    if replica not in SPREAD["replicas"]:
+        raise ValueError(f"replica {replica!r}: not in config spread.replicas ({', '.join(SPREAD['replicas'])})")
+    return _merge({"output": {"snapshot_times": []}}, SPREAD["replicas"][replica])
+
+
+def spread_runs(profile):
+    """[case, run label, analysis path] of every run of the profile's spread: each case's own
+    run (label study.spread.OWN_RUN) and its replicas."""
+    from sphtank.study.spread import OWN_RUN
+
+    out = []
+    for case in spread_cases(profile):
+        out.append([case, OWN_RUN, f"results/{profile}/cases/{case}/analysis.nc"])
+        out += [[case, r, f"results/{profile}/spread/{case}/{r}/analysis.nc"] for r in SPREAD["replicas"]]
+    return out
+
+
+def check_spread_scenes():
+    """Each replica's scene, on the first spread case's, is valid before any job runs."""
+    import types
+
+    from sphtank.config import SceneError, load
+
+    cases = spread_cases(PROFILE)
+    if not cases:
+        return
+    w = types.SimpleNamespace(profile=PROFILE, case=cases[0])
+    for replica in SPREAD["replicas"]:
+        try:
+            load(case_inputs(w)["base"], _merge(case_overrides(w), replica_overrides(replica)))
+        except SceneError as exc:
+            raise ValueError(f"config spread.replicas.{replica}: {exc}") from None

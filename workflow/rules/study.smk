@@ -61,11 +61,84 @@ rule table_study:
         "../scripts/table_study.py"
 
 
+# The run-to-run spread: the cases of config spread rerun with each replica's change.
+rule write_replica:
+    input:
+        base="results/{profile}/cases/{case}/case.yaml",
+    output:
+        "results/{profile}/spread/{case}/{replica}/case.yaml",
+    params:
+        overrides=lambda w: replica_overrides(w.replica),
+    wildcard_constraints:
+        case="[^/]+",
+        replica="[^/]+",
+    log:
+        "results/{profile}/logs/write_replica/{case}/{replica}.log",
+    script:
+        "../scripts/write_case.py"
+
+
+rule run_replica:
+    input:
+        case="results/{profile}/spread/{case}/{replica}/case.yaml",
+    output:
+        run="results/{profile}/spread/{case}/{replica}/run.nc",
+    params:
+        solver=SOLVER_HASH,
+    wildcard_constraints:
+        case="[^/]+",
+        replica="[^/]+",
+    log:
+        "results/{profile}/logs/run_replica/{case}/{replica}.log",
+    benchmark:
+        "results/{profile}/benchmarks/run_replica/{case}/{replica}.tsv"
+    threads: RUN_THREADS
+    script:
+        "../scripts/run_case.py"
+
+
+rule analyse_replica:
+    input:
+        run="results/{profile}/spread/{case}/{replica}/run.nc",
+        case="results/{profile}/spread/{case}/{replica}/case.yaml",
+    output:
+        "results/{profile}/spread/{case}/{replica}/analysis.nc",
+    params:
+        fixed_theory=lambda w: STUDY_CASES[w.case].structure == "fixed",
+    wildcard_constraints:
+        case="[^/]+",
+        replica="[^/]+",
+    log:
+        "results/{profile}/logs/analyse_replica/{case}/{replica}.log",
+    script:
+        "../scripts/analyse_case.py"
+
+
+rule table_run_to_run_spread:
+    input:
+        lambda w: [path for _, _, path in spread_runs(w.profile)],
+    output:
+        csv="results/{profile}/tables/run_to_run_spread.csv",
+        md="results/{profile}/tables/run_to_run_spread.md",
+    params:
+        runs=lambda w: spread_runs(w.profile),
+        replicas=SPREAD["replicas"],
+    log:
+        "results/{profile}/logs/table_run_to_run_spread.log",
+    script:
+        "../scripts/table_spread.py"
+
+
+def conclusions_inputs(w):
+    out = {s: f"results/{w.profile}/studies/{s}.nc" for s in ("immersion", "length", "density")}
+    if spread_cases(w.profile):
+        out["spread"] = f"results/{w.profile}/tables/run_to_run_spread.csv"
+    return out
+
+
 rule write_conclusions:
     input:
-        immersion="results/{profile}/studies/immersion.nc",
-        length="results/{profile}/studies/length.nc",
-        density="results/{profile}/studies/density.nc",
+        unpack(conclusions_inputs),
     output:
         md="results/{profile}/conclusions.md",
     params:
@@ -103,6 +176,11 @@ rule fig_study:
         "results/{profile}/logs/fig_study/{figure}.log",
     script:
         "../scripts/fig_study.py"
+
+
+rule spread:
+    input:
+        [f"results/{PROFILE}/tables/run_to_run_spread.csv"] if spread_cases(PROFILE) else [],
 
 
 rule study:

@@ -20,7 +20,11 @@ for name in NEEDS[table]:
     studies.append(ds.load())
     ds.close()
 if table == "conclusions":
-    result = table_study.conclusions(*studies, snakemake.output.md)
+    spread = getattr(snakemake.input, "spread", None)  # when config.yaml spread lists cases
+    if spread is not None:
+        from sphtank.study.spread import read_spread
+        spread = read_spread(spread)
+    result = table_study.conclusions(*studies, snakemake.output.md, spread=spread)
     logging.info("verdicts: %s", "; ".join(f"{c}: {v}" for c, v in zip(result.conclusion, result.verdict)))
 else:
     getattr(table_study, table)(*studies, snakemake.output.csv, snakemake.output.md)

@@ -438,6 +438,29 @@ class Check:
     found: str
     parts: dict = field(default_factory=dict)
     margins: dict = field(default_factory=dict)
+    quantities: dict = field(default_factory=dict)  # part -> the study.spread column it compares
+
+    def decisive_parts(self) -> list:
+        """The parts whose margins the verdict turns on: every part of 'reproduced' (one
+        turning turns it), the failed parts of 'not reproduced'; none when undecided."""
+        if self.verdict == REPRODUCED:
+            return list(self.parts)
+        if self.verdict == NOT_REPRODUCED:
+            return [k for k, ok in self.parts.items() if not ok]
+        return []
+
+    def settled(self, spreads: dict):
+        """Whether one run a case settles the verdict, given the run-to-run spread (a fraction)
+        of each part's numbers: 'reproduced' when every part's margin exceeds its spread, 'not
+        reproduced' when one failed part's does (all of them would have to turn).  None when a
+        decisive part has no margin or no measured spread."""
+        known = {k: (self.margins.get(k, float("nan")), spreads.get(k, float("nan")))
+                 for k in self.decisive_parts()}
+        known = {k: ms for k, ms in known.items() if np.isfinite(ms[0])}
+        if not known or not all(np.isfinite(s) for _, s in known.values()):
+            return None
+        beyond = [m > s for m, s in known.values()]
+        return all(beyond) if self.verdict == REPRODUCED else any(beyond)
 
     @property
     def margin(self) -> float:
@@ -495,8 +518,9 @@ def _undecided(x, *ys, need=()):
     return f"no point at {', '.join(f'{v:g}' for v in missing)}" if missing else ""
 
 
-def _decided(parts, found, margins=None):
-    return Check(REPRODUCED if all(parts.values()) else NOT_REPRODUCED, found, parts, dict(margins or {}))
+def _decided(parts, found, margins=None, quantities=None):
+    return Check(REPRODUCED if all(parts.values()) else NOT_REPRODUCED, found, parts, dict(margins or {}),
+                 dict(quantities or {}))
 
 
 def _rises(x, y, decreasing=True):
@@ -517,7 +541,8 @@ def floating_immersion_check(d1, reflected_height, transmitted_height_1, at=0.10
     k_hr, k_ht = f"argmax Hr at d1 = {at:g} m", f"argmin Ht1 at d1 = {at:g} m"
     parts = {k_hr: bool(np.isclose(d_hr, at, atol=_ATOL_M)), k_ht: bool(np.isclose(d_ht, at, atol=_ATOL_M))}
     margins = {k_hr: _extreme_margin(hr, i), k_ht: _extreme_margin(ht, i, largest=False)}
-    return _decided(parts, f"argmax Hr at d1 = {d_hr:g} m, argmin Ht1 at d1 = {d_ht:g} m", margins)
+    return _decided(parts, f"argmax Hr at d1 = {d_hr:g} m, argmin Ht1 at d1 = {d_ht:g} m", margins,
+                    {k_hr: "Hr_cm", k_ht: "Ht1_cm"})
 
 
 def _rank_correlation(x, y):
@@ -552,7 +577,8 @@ def fixed_immersion_check(d1, reflected_height, transmitted_height_1, from_d1=0.
     rises = _rises(d1[deep], hr[deep])
     steps = "strictly" if not rises else f"not strictly (rises from d1 = {'; '.join(rises)} m)"
     return _decided(parts, f"Hr for d1 >= {from_d1:g} m: rank correlation {rho:.2f} (trend needs <= "
-                           f"{max_rank_correlation:g}), falls {steps}; argmin Ht1 at d1 = {d_ht:g} m", margins)
+                           f"{max_rank_correlation:g}), falls {steps}; argmin Ht1 at d1 = {d_ht:g} m", margins,
+                    {k_hr: "Hr_cm", k_ht: "Ht1_cm"})
 
 
 def relative_length_check(relative_length, reflected_height, transmitted_height_1, near=0.4, tol=0.05):
@@ -571,7 +597,8 @@ def relative_length_check(relative_length, reflected_height, transmitted_height_
     i_ht = int(np.argmin(ht)) if parts[k_ht] else int(np.argmin(np.abs(x - near)))
     margins = {k_ht: _extreme_margin(ht, i_ht, largest=False), k_hr: _extreme_margin(hr, int(np.argmin(ht)))}
     return _decided(parts, f"argmin Ht1 at lf/L = {x_ht:.3g}, argmax Hr at lf/L = {x_hr:.3g} "
-                           f"(study point closest to {near:g}: {closest:.3g})", margins)
+                           f"(study point closest to {near:g}: {closest:.3g})", margins,
+                    {k_ht: "Ht1_cm", k_hr: "Hr_cm"})
 
 
 def density_check(density, transmitted_height_1, sway_range, roll_range):
@@ -589,7 +616,9 @@ def density_check(density, transmitted_height_1, sway_range, roll_range):
     margins = {"Ht1 decreases": _monotone_margin(ht, increasing=False),
                "sway range increases": _monotone_margin(sway, increasing=True),
                "roll range increases": _monotone_margin(roll, increasing=True)}
-    return _decided({k: not v for k, v in bad.items()}, found, margins)
+    return _decided({k: not v for k, v in bad.items()}, found, margins,
+                    {"Ht1 decreases": "Ht1_cm", "sway range increases": "sway_range_m",
+                     "roll range increases": "roll_range_rad"})
 
 
 # --- conclusions.md ------------------------------------------------------------------------
@@ -616,37 +645,85 @@ TESTS = (
 )
 
 
-# what session 21 measured of one case's run-to-run spread (README, results/quick, "Line
-# tensions"): three runs of each density-study case differing only by 0.5 % in the CFL number
-RUN_TO_RUN = ("the run-to-run spread measured in session 21: three runs of each density-study case at "
-              "dx = 0.02, differing only by 0.5 % in the CFL number, spread by 1-10 % in Hr, 5-37 % in "
-              "Ht1 (most where it is smallest) and 4-8 % in the sway and roll ranges (README, "
-              "results/quick, \"Line tensions\"); a margin within that is not settled by one run a case")
+SPREAD_TABLE = "tables/run_to_run_spread"
 
 
-def _parts_text(check):
-    """'part: yes (margin 6.0 %).' for each part of a check."""
+@dataclass(frozen=True)
+class PartSpread:
+    """The run-to-run spread a part's margin is set against: the largest relative spread (a
+    fraction) of the part's numbers over the rerun cases of its study, the case it is at, and
+    how many of the study's cases were rerun."""
+    spread: float
+    case: str
+    rerun: int
+
+
+def part_spreads(check, spread, cases) -> dict:
+    """part -> PartSpread for each part of a check, from the spread frame (None: not measured)."""
+    from .spread import largest_spread
+
+    rerun = 0 if spread is None or spread.empty else int(spread.case[spread.case.isin(list(cases))].nunique())
+    out = {}
+    for part in check.parts:
+        q = check.quantities.get(part)
+        value, case = largest_spread(spread, q, cases) if q else (float("nan"), "")
+        out[part] = PartSpread(value, case, rerun)
+    return out
+
+
+def _parts_text(check, spreads=None):
+    """'part: yes (margin 6.0 %; run-to-run spread 2.1 % at case).' for each part of a check."""
+    spreads = spreads or {}
+
     def margin(k):
         m = check.margins.get(k, float("nan"))
-        return f" (margin {100 * m:.1f} %)" if np.isfinite(m) else ""
+        text = f"margin {100 * m:.1f} %" if np.isfinite(m) else ""
+        ps = spreads.get(k)
+        if ps is not None and np.isfinite(ps.spread):
+            text += ("; " if text else "") + f"run-to-run spread {100 * ps.spread:.1f} % at {ps.case}"
+        return f" ({text})" if text else ""
     return " ".join(f"{k}: {'yes' if v else 'no'}{margin(k)}." for k, v in check.parts.items())
 
 
-def _margin_text(check):
+def _settled_words(settled):
+    return {True: "yes", False: "no", None: "not measured"}[settled]
+
+
+def _margin_text(check, spreads=None):
     if not np.isfinite(check.margin):
         return ""
-    return (f"**Margin.** The verdict turns on {100 * check.margin:.1f} %: the least relative change of "
-            f"one number above that would turn it. Set it against {RUN_TO_RUN}.")
+    text = (f"**Margin.** The verdict turns on {100 * check.margin:.1f} %: the least relative change of "
+            "one number above that would turn it. ")
+    settled = check.settled({k: ps.spread for k, ps in (spreads or {}).items()})
+    if settled is None:
+        return text + ("The run-to-run spread of the numbers it turns on was not measured for this "
+                       f"study (config.yaml spread, {SPREAD_TABLE}), so whether one run a case settles "
+                       "it is not known.")
+    how = ("every part's margin exceeds" if check.verdict == REPRODUCED else "a failed part's margin exceeds")
+    if settled:
+        return text + f"One run a case settles it: {how} the run-to-run spread of its numbers ({SPREAD_TABLE})."
+    return text + ("One run a case does not settle it: the margin lies within the run-to-run spread of "
+                   f"the numbers it turns on ({SPREAD_TABLE}), so a rerun with a numerical change that "
+                   "leaves the physics as it is can turn the verdict.")
 
 
-def _verdict_block(n, check, numbers, paper_lines):
+def _spread_cases_text(spread):
+    if spread is None or spread.empty:
+        return "No run-to-run spread was measured for this profile (config.yaml spread lists no case)."
+    from .spread import run_labels
+
+    runs = run_labels(spread)
+    return (f"Rerun: {', '.join(dict.fromkeys(spread.case))} ({len(runs)} runs each: {', '.join(runs)}).")
+
+
+def _verdict_block(n, check, numbers, paper_lines, spreads=None):
     lines = [f"## {n}. {STATEMENTS[n - 1]}", "", f"**Test.** {TESTS[n - 1]}", "",
              f"**Ours.** {check.found}."]
     if check.parts:
-        lines.append(_parts_text(check))
+        lines.append(_parts_text(check, spreads))
     lines += ["", numbers.to_markdown(index=False, floatfmt=".4g"), "", "**Paper.** " + " ".join(paper_lines), "",
               f"**Verdict: {check.verdict}.**", ""]
-    margin = _margin_text(check)
+    margin = _margin_text(check, spreads)
     if margin:
         lines += [margin, ""]
     return "\n".join(lines)
@@ -673,9 +750,10 @@ def paper_checks():
     }
 
 
-def conclusions(immersion, length, density, md_path):
+def conclusions(immersion, length, density, md_path, spread=None):
     """Test the paper's four conclusions on our studies (and 1-2 on the paper's Tables 4 and 6)
-    and write conclusions.md; returns one row per conclusion with both verdicts."""
+    and write conclusions.md; returns one row per conclusion with both verdicts.  spread: the
+    run-to-run spread frame (study.spread.spread_frame) each margin is set against, or None."""
     t4, t6, ln, dn = table4_frame(immersion), table6_frame(immersion), length_frame(length), density_frame(density)
     fx = t6[t6.structure == "fixed"]
     paper = paper_checks()
@@ -693,6 +771,13 @@ def conclusions(immersion, length, density, md_path):
         ln[["relative_length", "body_length_m", "wave_period_s", "Hr_cm", "Ht1_cm"]],
         dn[["density_kg_m3", "Ht1_cm", "sway_range_m", "roll_range_rad", "sway_max_m", "roll_max_rad"]],
     )
+    study_members = (study_cases(_floating(immersion)), study_cases(immersion.sel(structure="fixed")),
+                     study_cases(length), study_cases(density))
+    spreads = [part_spreads(c, spread, cases) for c, cases in zip(checks, study_members)]
+
+    def decisive_spread(check, ps):
+        values = [ps[k].spread for k in check.decisive_parts() if np.isfinite(ps[k].spread)]
+        return 100 * max(values) if values else float("nan")
     mismatch = paper_floating_mismatch()
     paper_text = (
         [_paper_result("Table 4", paper["Table 4"]), _paper_result("Table 6 floating", paper["Table 6 floating"]),
@@ -715,6 +800,9 @@ def conclusions(immersion, length, density, md_path):
         "sph_result": [c.found for c in checks],
         "verdict": [c.verdict for c in checks],
         "margin_pct": [100 * c.margin for c in checks],
+        "spread_pct": [decisive_spread(c, ps) for c, ps in zip(checks, spreads)],
+        "one_run_settles": [_settled_words(c.settled({k: v.spread for k, v in ps.items()}))
+                            for c, ps in zip(checks, spreads)],
         "paper_result": [" ".join(t for t in p if t) for p in paper_text],
         "paper_verdict": paper_verdicts,
     })
@@ -731,11 +819,18 @@ def conclusions(immersion, length, density, md_path):
         "read as a trend because the paper's Table 6 is not strictly monotone; see its test). "
         + _spacing_text(immersion) + "\n\n"
         "margin_pct is what each verdict turns on (the least relative change of one of our numbers "
-        "that would turn it, in %; see each conclusion's Margin): set it against " + RUN_TO_RUN + ".\n\n"
-        + summary[["conclusion", "verdict", "margin_pct", "paper_verdict", "sph_result"]]
+        "that would turn it, in %; see each conclusion's Margin). spread_pct is the largest run-to-run "
+        "spread of the numbers it turns on, measured by rerunning some of the study's cases with a "
+        f"numerical change that leaves the physics as it is ({SPREAD_TABLE}, config.yaml spread; the "
+        "same relative measure, at the rerun case where it is largest); one_run_settles says whether "
+        "the margin lies beyond it (yes), within it (no: one run a case cannot settle the verdict), or "
+        "whether the spread was not measured for that study. "
+        + _spread_cases_text(spread) + "\n\n"
+        + summary[["conclusion", "verdict", "margin_pct", "spread_pct", "one_run_settles", "paper_verdict",
+                   "sph_result"]]
         .to_markdown(index=False, floatfmt=".3g") + "\n\n")
-    body = "\n".join(_verdict_block(n, c, num, p) for n, (c, num, p)
-                     in enumerate(zip(checks, numbers, paper_text), start=1))
+    body = "\n".join(_verdict_block(n, c, num, p, ps) for n, (c, num, p, ps)
+                     in enumerate(zip(checks, numbers, paper_text, spreads), start=1))
     write_text(head + body, md_path)
     summary.attrs["source"] = src
     return summary
