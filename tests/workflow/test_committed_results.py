@@ -104,3 +104,43 @@ def test_a_study_cases_analysis_follows_from_its_committed_run(profile, case):
             np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12, equal_nan=True, err_msg=f"{case}: {name}")
         else:
             assert (a == b).all(), f"{case}: {name}"
+
+
+def committed_spread_runs(profile: str) -> dict:
+    """{case: {run label: analysis}} of the profile's committed spread (config spread)."""
+    from sphtank.study.spread import OWN_RUN
+
+    base = ROOT / "results" / profile
+    runs = {}
+    for case in (CONFIG.get("spread", {}).get("cases", {}).get(profile) or []):
+        paths = {OWN_RUN: base / "cases" / case / "analysis.nc",
+                 **{r: base / "spread" / case / r / "analysis.nc" for r in CONFIG["spread"]["replicas"]}}
+        if not all(p.is_file() for p in paths.values()):
+            pytest.skip(f"no committed spread of {case} in results/{profile}")
+        runs[case] = {}
+        for label, p in paths.items():
+            with xr.open_dataset(p) as ds:
+                runs[case][label] = ds.load()
+    return runs
+
+
+@pytest.mark.parametrize("profile", PROFILES)
+def test_spread_table_and_conclusions_follow_from_the_committed_analyses(profile, tmp_path):
+    from sphtank.study.spread import read_spread, table_spread
+
+    runs = committed_spread_runs(profile)
+    if not runs:
+        pytest.skip(f"config spread lists no case for {profile}")
+    out = ROOT / "results" / profile
+    table_spread(runs, CONFIG["spread"]["replicas"], profile, tmp_path / "s.csv", tmp_path / "s.md")
+    assert_same_tables(tmp_path / "s.csv", out / "tables" / "run_to_run_spread.csv")
+    studies = {}
+    for name in ("immersion", "length", "density"):
+        with xr.open_dataset(out / "studies" / f"{name}.nc") as ds:
+            studies[name] = ds.load()
+    table_study.conclusions(studies["immersion"], studies["length"], studies["density"], tmp_path / "c.md",
+                            spread=read_spread(out / "tables" / "run_to_run_spread.csv"))
+
+    def body(path):  # the source lines name the drawing commit
+        return [line for line in Path(path).read_text().splitlines() if not line.startswith("_study ")]
+    assert body(tmp_path / "c.md") == body(out / "conclusions.md")
