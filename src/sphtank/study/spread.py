@@ -91,6 +91,17 @@ def largest_spread(frame: pd.DataFrame | None, quantity: str, cases) -> tuple[fl
     return float(row.spread_pct) / 100, str(row.case)
 
 
+def _overrides_text(overrides, prefix="") -> str:
+    """{'numerics': {'cfl': 0.199}} -> 'numerics.cfl = 0.199' (a scene's nested keys)."""
+    items = []
+    for key, value in overrides.items():
+        if isinstance(value, dict):
+            items.append(_overrides_text(value, f"{prefix}{key}."))
+        else:
+            items.append(f"{prefix}{key} = {value}")
+    return ", ".join(items)
+
+
 def _provenance(runs):
     lines = []
     for case, by_run in runs.items():
@@ -111,7 +122,7 @@ def table_spread(runs: dict, replicas: dict, profile: str, csv_path, md_path) ->
     df = spread_frame(runs)
     dx = next(iter(next(iter(runs.values())).values())).attrs.get("dx_m", "?")
     src = (f"run-to-run spread, profile {profile}, dx = {dx} m; cases {', '.join(runs)}; runs: {OWN_RUN} "
-           f"(the case's own run in cases/) and " + ", ".join(f"{k} ({v})" for k, v in replicas.items())
+           f"(the case's own run in cases/) and " + ", ".join(f"{k} ({_overrides_text(v)})" for k, v in replicas.items())
            + " (in spread/<case>/<replica>/)")
     here, dirty = git_commit()
     src += f"; table commit {here[:10]}{' (dirty)' if dirty else ''}"
