@@ -76,11 +76,13 @@ def test_a_verdict_is_settled_only_by_margins_beyond_the_spread():
     assert c.settled({hr: 0.10, ht: 0.30}) is True  # margins 1/7 and 0.85
     assert c.settled({hr: 0.15, ht: 0.30}) is False  # Hr's 1/7 lies within 15 %
     assert c.settled({hr: 0.10}) is None  # Ht1's spread not measured
+    assert c.margin_part == hr
     # not reproduced: one failed part beyond its spread keeps it (all would have to turn)
     c = ts.density_check([400.0, 550.0, 700.0], [3, 2, 1], [0.049, 0.062, 0.061], [0.105, 0.135, 0.13])
     assert c.verdict == NOT_REPRODUCED and c.decisive_parts() == ["sway range increases", "roll range increases"]
     assert c.settled({"sway range increases": 0.05, "roll range increases": 0.03}) is True  # roll 0.037
     assert c.settled({"sway range increases": 0.05, "roll range increases": 0.05}) is False
+    assert c.margin_part == "roll range increases"  # the larger failed margin: 0.005/0.135 > 1/62
 
 
 def test_conclusions_set_each_margin_against_the_spread_of_its_study(tmp_path):

@@ -463,6 +463,16 @@ class Check:
         return all(beyond) if self.verdict == REPRODUCED else any(beyond)
 
     @property
+    def margin_part(self) -> str:
+        """The part whose margin is the verdict's (see margin), or '' when there is none."""
+        finite = {k: self.margins.get(k, float("nan")) for k in self.decisive_parts()}
+        finite = {k: m for k, m in finite.items() if np.isfinite(m)}
+        if not finite or (self.verdict == NOT_REPRODUCED and len(finite) < len(self.decisive_parts())):
+            return ""
+        pick = min if self.verdict == REPRODUCED else max
+        return pick(finite, key=finite.get)
+
+    @property
     def margin(self) -> float:
         """What the verdict turns on: for 'reproduced' the smallest part margin (one part
         turning turns the verdict), for 'not reproduced' the largest margin among the
@@ -775,9 +785,8 @@ def conclusions(immersion, length, density, md_path, spread=None):
                      study_cases(length), study_cases(density))
     spreads = [part_spreads(c, spread, cases) for c, cases in zip(checks, study_members)]
 
-    def decisive_spread(check, ps):
-        values = [ps[k].spread for k in check.decisive_parts() if np.isfinite(ps[k].spread)]
-        return 100 * max(values) if values else float("nan")
+    def decisive_spread(check, ps):  # the spread of the numbers the margin compares
+        return 100 * ps[check.margin_part].spread if check.margin_part else float("nan")
     mismatch = paper_floating_mismatch()
     paper_text = (
         [_paper_result("Table 4", paper["Table 4"]), _paper_result("Table 6 floating", paper["Table 6 floating"]),
@@ -820,11 +829,13 @@ def conclusions(immersion, length, density, md_path, spread=None):
         + _spacing_text(immersion) + "\n\n"
         "margin_pct is what each verdict turns on (the least relative change of one of our numbers "
         "that would turn it, in %; see each conclusion's Margin). spread_pct is the largest run-to-run "
-        "spread of the numbers it turns on, measured by rerunning some of the study's cases with a "
-        f"numerical change that leaves the physics as it is ({SPREAD_TABLE}, config.yaml spread; the "
-        "same relative measure, at the rerun case where it is largest); one_run_settles says whether "
-        "the margin lies beyond it (yes), within it (no: one run a case cannot settle the verdict), or "
-        "whether the spread was not measured for that study. "
+        "spread of the numbers that margin compares (Hr, Ht1 or a motion range), measured by rerunning "
+        "some of the study's cases with a numerical change that leaves the physics as it is "
+        f"({SPREAD_TABLE}, config.yaml spread; the same relative measure, at the study's rerun case "
+        "where it is largest). one_run_settles weighs every part the verdict turns on against its own "
+        "spread: yes where the margins lie beyond (every part of 'reproduced', one failed part of 'not "
+        "reproduced'), no where they do not (one run a case cannot settle the verdict), 'not measured' "
+        "where none of the study's cases was rerun. "
         + _spread_cases_text(spread) + "\n\n"
         + summary[["conclusion", "verdict", "margin_pct", "spread_pct", "one_run_settles", "paper_verdict",
                    "sph_result"]]
