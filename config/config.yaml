@@ -100,7 +100,8 @@ spread:
       - study_lf0.63_T1.0_d1_10cm_rho550_floating
       - study_lf0.58_T1.0_d1_10cm_rho700_floating
       - study_lf0.63_T1.0_d1_10cm_rho400_floating
-    smoke:  # the plumbing
+    smoke:  # the plumbing (at dx = 0.04 the lines' limit, not the CFL number, holds the time
+            # step, so the two replicas come out equal; the table says so)
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
 
 # The parameter study (paper Sec. 5, NOTES.md).  Every case is generated from these lists

@@ -117,7 +117,15 @@ def test_workflow_script_writes_the_spread_table_from_analysis_files(tmp_path):
     runpy.run_path(str(ROOT / "workflow" / "scripts" / "table_spread.py"), init_globals={"snakemake": smk})
     text = Path(output.csv).read_text()
     assert text.startswith("# run-to-run spread, profile test") and "# run study_x / cfl0.199: cfl 0.199" in text
-    assert "cfl0.199 (numerics.cfl = 0.199)" in text
+    assert "cfl0.199 (numerics.cfl = 0.199)" in text and "runs equal in every number" not in text
     df = sp.read_spread(output.csv)
     assert df[df.quantity == "Hr_cm"].spread_pct.iloc[0] == pytest.approx(100 * 0.1 / 6.0, rel=1e-5)  # 6 digits in the CSV
     assert "Provenance" in Path(output.md).read_text()
+
+
+def test_runs_equal_in_every_number_are_named_as_measuring_no_spread():
+    # a coarse moored scene whose time step the lines' limit holds: the CFL change changes nothing
+    runs = {"coarse": {sp.OWN_RUN: analysis(hr=0.0590), "cfl0.199": analysis(hr=0.0597, cfl=0.199),
+                       "cfl0.201": analysis(hr=0.0597, cfl=0.199)},
+            "fine": {sp.OWN_RUN: analysis(hr=0.0590), "cfl0.199": analysis(hr=0.0597, cfl=0.199)}}
+    assert sp.identical_runs(sp.spread_frame(runs)) == ["coarse: cfl0.199 and cfl0.201"]

@@ -78,6 +78,21 @@ def spread_frame(runs: dict) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def identical_runs(frame: pd.DataFrame) -> list[str]:
+    """'case: a and b' for each pair of a case's runs equal in every number of the table: the
+    replica's change did not change that run (a time step held by the mooring lines' limit,
+    not by the CFL number, in a coarse scene), so the pair measures no spread."""
+    out = []
+    labels = run_labels(frame)
+    for case, rows in frame.groupby("case", sort=False):
+        for i, a in enumerate(labels):
+            for b in labels[i + 1:]:
+                x, y = rows[a].to_numpy(float), rows[b].to_numpy(float)
+                if np.isfinite(x).all() and np.isfinite(y).all() and np.array_equal(x, y):
+                    out.append(f"{case}: {a} and {b}")
+    return out
+
+
 def largest_spread(frame: pd.DataFrame | None, quantity: str, cases) -> tuple[float, str]:
     """The largest spread (a fraction) of one quantity over those of `cases` that were rerun,
     and the case it is at; (NaN, '') when none of them was."""
@@ -127,6 +142,10 @@ def table_spread(runs: dict, replicas: dict, profile: str, csv_path, md_path) ->
     here, dirty = git_commit()
     src += f"; table commit {here[:10]}{' (dirty)' if dirty else ''}"
     prov = _provenance(runs)
+    same = identical_runs(df)
+    notes = [f"note: runs equal in every number, which measure no spread (the replica's change did not "
+             f"change the run; a time step held by the mooring lines' limit, not by the CFL number): "
+             + "; ".join(same)] if same else []
     text = ("Each case listed in config.yaml spread is rerun with each replica's change of the scene, a "
             "numerical change that leaves the physics as it is, and analysed as the study analyses it "
             "(analysis.nc, the same steady window). One column per run; spread_pct = (max - min) / "
@@ -135,8 +154,10 @@ def table_spread(runs: dict, replicas: dict, profile: str, csv_path, md_path) ->
             "the three-gauge ones, Ht1 at W3; the line tensions per metre width (mean, first harmonic, "
             "mean of the period peaks, largest sample). The runs may come from different commits of the "
             "solver (see the provenance), which moves a run at round-off, as the replica's change does.")
-    csv = f"# {src}\n" + "".join(f"# {line}\n" for line in prov) + df.to_csv(index=False, float_format="%.6g")
+    csv = f"# {src}\n" + "".join(f"# {line}\n" for line in notes + prov) + df.to_csv(index=False, float_format="%.6g")
     write_text(csv, csv_path)
+    if notes:
+        text += " **N" + notes[0][1:] + ".**"
     md = (f"# Run-to-run spread of the study's numbers\n\n_{src}_\n\n{text}\n\n"
           + df.drop(columns="what").to_markdown(index=False, floatfmt=".4g") + "\n" + provenance_details(prov))
     write_text(md, md_path)
