@@ -95,11 +95,13 @@ spread:
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
       - study_lf0.63_T1.0_d1_10cm_rho550_floating
       - study_lf0.58_T1.0_d1_10cm_rho700_floating
-    quick:  # the same and the 400 kg/m3 body: the whole density study (8 runs, about 15 min)
+    quick:  # the same, the 400 kg/m3 body (the whole density study) and the fixed body at
+            # d1 = 0, where conclusion 2 puts the smallest Ht1 (10 runs, about 16 min)
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
       - study_lf0.63_T1.0_d1_10cm_rho550_floating
       - study_lf0.58_T1.0_d1_10cm_rho700_floating
       - study_lf0.63_T1.0_d1_10cm_rho400_floating
+      - study_lf0.63_T1.0_d1_0cm_rho700_fixed
     smoke:  # the plumbing (at dx = 0.04 the lines' limit, not the CFL number, holds the time
             # step, so the two replicas come out equal; the table says so)
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
