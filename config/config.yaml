@@ -91,12 +91,13 @@ spread:
     cfl0.199: {numerics: {cfl: 0.199}}
     cfl0.201: {numerics: {cfl: 0.201}}
   cases:    # per profile, study cases by name (the 700 kg/m3 case is in all three studies)
-    paper:  # what conclusions 1, 3 and 4 turn on: lf/L 0.41 and 0.377, 700 and 550 kg/m3 (6 runs, 1.3 h)
+    paper:  # what the conclusions turn on: lf/L 0.41 and 0.377, 700 and 550 kg/m3, and the fixed
+            # body at d1 = 0, where conclusion 2 puts the smallest Ht1 (8 runs, about 1.8 h)
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
       - study_lf0.63_T1.0_d1_10cm_rho550_floating
       - study_lf0.58_T1.0_d1_10cm_rho700_floating
-    quick:  # the same, the 400 kg/m3 body (the whole density study) and the fixed body at
-            # d1 = 0, where conclusion 2 puts the smallest Ht1 (10 runs, about 16 min)
+      - study_lf0.63_T1.0_d1_0cm_rho700_fixed
+    quick:  # the same and the 400 kg/m3 body: the whole density study (10 runs, about 16 min)
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
       - study_lf0.63_T1.0_d1_10cm_rho550_floating
       - study_lf0.58_T1.0_d1_10cm_rho700_floating
