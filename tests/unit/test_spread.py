@@ -62,8 +62,9 @@ def test_spread_frame_holds_each_run_and_skips_what_a_fixed_body_lacks():
     assert set(fixed.quantity) == {"Hi_cm", "Hr_cm", "Ht1_cm"}  # no motions, no lines
     assert np.isnan(fixed["cfl0.201"]).all()  # a run the case does not have
     assert fixed[fixed.quantity == "Ht1_cm"].spread_pct.iloc[0] == pytest.approx(20.0)
-    assert sp.largest_spread(df, "Ht1_cm", ["floating", "fixed"]) == (pytest.approx(0.2), "fixed")
-    assert np.isnan(sp.largest_spread(df, "Ht1_cm", ["elsewhere"])[0])
+    assert sp.largest_range(df, "Ht1_cm", ["floating", "fixed"]) == (pytest.approx(0.2), "fixed")  # cm
+    assert sp.largest_range(df, "Hr_cm", ["floating"]) == (pytest.approx(0.08), "floating")
+    assert np.isnan(sp.largest_range(df, "Ht1_cm", ["elsewhere"])[0])
     with pytest.raises(ValueError, match="at least two"):
         sp.spread_frame({"alone": {sp.OWN_RUN: analysis()}})
 
@@ -73,6 +74,7 @@ def test_a_verdict_is_settled_only_by_margins_beyond_the_spread():
     c = ts.floating_immersion_check([-0.02, 0.0, 0.02, 0.05, 0.10, 0.15], [5, 5, 4, 5, 7, 6], [3, 4, 4, 3, 0.3, 2])
     hr, ht = "argmax Hr at d1 = 0.1 m", "argmin Ht1 at d1 = 0.1 m"
     assert c.quantities == {hr: "Hr_cm", ht: "Ht1_cm"}
+    assert c.scales == {hr: 7, ht: 2}  # the larger of each pair compared: Hr 7 against 6, Ht1 0.3 against 2
     assert c.settled({hr: 0.10, ht: 0.30}) is True  # margins 1/7 and 0.85
     assert c.settled({hr: 0.15, ht: 0.30}) is False  # Hr's 1/7 lies within 15 %
     assert c.settled({hr: 0.10}) is None  # Ht1's spread not measured
@@ -86,19 +88,26 @@ def test_a_verdict_is_settled_only_by_margins_beyond_the_spread():
 
 
 def test_conclusions_set_each_margin_against_the_spread_of_its_study(tmp_path):
-    length = length_study()  # Hr 7 at lf/L 0.41 against 6 at 0.50: margin 1/7
+    length = length_study()  # Hr 7 at lf/L 0.41 against 6 at 0.50: a gap of 1 cm, margin 1/7
     runs = {"study_lf0.63_T1.0": {sp.OWN_RUN: analysis(hr=0.070, ht1=0.005),
                                   "cfl0.199": analysis(hr=0.060, ht1=0.0052, cfl=0.199)}}
     spread = sp.spread_frame(runs)
     summary = ts.conclusions(immersion_study(), length, density_study(), tmp_path / "c.md", spread=spread)
     assert summary.verdict.tolist() == [REPRODUCED] * 4
-    # conclusion 3: Hr moved 1/7 between runs, as much as its margin: not settled
+    # conclusion 3: Hr moved by 1 cm between runs, as much as its gap: not settled
     assert summary.spread_pct[2] == pytest.approx(100 / 7) and summary.one_run_settles[2] == "no"
     # no case of the other studies was rerun
     assert summary.one_run_settles.tolist()[:2] + summary.one_run_settles.tolist()[3:] == ["not measured"] * 3
     md = (tmp_path / "c.md").read_text()
-    assert "run-to-run spread 14.3 % at study_lf0.63_T1.0" in md
+    assert "runs moved it by up to 1 cm at study_lf0.63_T1.0, 14.3 % on the margin's scale" in md
     assert md.count("One run a case does not settle it") == 1 and "Rerun: study_lf0.63_T1.0 (2 runs" in md
+    # a small number that moves by much of itself can still be far from the next one: Ht1 of
+    # 0.5 cm at lf/L 0.41 moving to 0.7 cm (29 % of itself) against 1.5 cm at 0.50
+    runs["study_lf0.63_T1.0"]["cfl0.201"] = analysis(hr=0.070, ht1=0.007, cfl=0.201)
+    runs["study_lf0.63_T1.0"]["cfl0.199"] = analysis(hr=0.0695, ht1=0.0052, cfl=0.199)
+    summary = ts.conclusions(immersion_study(), length, density_study(), tmp_path / "c2.md",
+                             spread=sp.spread_frame(runs))
+    assert summary.one_run_settles[2] == "yes"  # gaps 1 cm (Hr) and 1 cm (Ht1) beyond ranges 0.05 and 0.2 cm
     summary = ts.conclusions(immersion_study(), length, density_study(), tmp_path / "c0.md")
     assert summary.one_run_settles.tolist() == ["not measured"] * 4
     assert "config.yaml spread lists no case" in (tmp_path / "c0.md").read_text()

@@ -93,17 +93,20 @@ def identical_runs(frame: pd.DataFrame) -> list[str]:
     return out
 
 
-def largest_spread(frame: pd.DataFrame | None, quantity: str, cases) -> tuple[float, str]:
-    """The largest spread (a fraction) of one quantity over those of `cases` that were rerun,
-    and the case it is at; (NaN, '') when none of them was."""
+def largest_range(frame: pd.DataFrame | None, quantity: str, cases) -> tuple[float, str]:
+    """The largest run-to-run range, max - min in the quantity's unit, of one quantity over
+    those of `cases` that were rerun, and the case it is at; (NaN, '') when none of them was.
+    A conclusion's margin is a gap between two numbers, so what can close it is how far a
+    number moves between runs, in the same unit (not relative to that case's own value: Ht1
+    near zero moves by 70 % of itself and by far less than the gap to the next case's)."""
     if frame is None or frame.empty:
         return float("nan"), ""
     sub = frame[(frame.quantity == quantity) & frame.case.isin(list(cases))]
-    sub = sub[np.isfinite(sub.spread_pct.to_numpy(float))]
-    if sub.empty:
+    ranges = (sub["max"] - sub["min"]).to_numpy(float)
+    if not np.isfinite(ranges).any():
         return float("nan"), ""
-    row = sub.loc[sub.spread_pct.idxmax()]
-    return float(row.spread_pct) / 100, str(row.case)
+    i = int(np.nanargmax(ranges))
+    return float(ranges[i]), str(sub.case.iloc[i])
 
 
 def _overrides_text(overrides, prefix="") -> str:

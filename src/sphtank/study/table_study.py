@@ -439,6 +439,7 @@ class Check:
     parts: dict = field(default_factory=dict)
     margins: dict = field(default_factory=dict)
     quantities: dict = field(default_factory=dict)  # part -> the study.spread column it compares
+    scales: dict = field(default_factory=dict)  # part -> the larger magnitude of the two numbers compared
 
     def decisive_parts(self) -> list:
         """The parts whose margins the verdict turns on: every part of 'reproduced' (one
@@ -494,22 +495,34 @@ def _gap(a, b):
 
 def _extreme_margin(y, target, largest=True):
     """The margin of 'the max (min) of y is at index target': y[target] against the best of
-    the others where it holds, the extreme against y[target] where it does not."""
+    the others where it holds, the extreme against y[target] where it does not; returned
+    with its scale, the larger magnitude of the two numbers (the margin's denominator)."""
     y = np.asarray(y, dtype=float)
     others = np.delete(y, target)
     best = others.max() if largest else others.min()
     holds = y[target] >= best if largest else y[target] <= best
-    return _gap(y[target], best if holds else (y.max() if largest else y.min()))
+    return _margin_scale(y[target], best if holds else (y.max() if largest else y.min()))
 
 
 def _monotone_margin(y, increasing):
     """The margin of 'y changes strictly in one direction': the smallest relative step
-    where every step goes that way, else the largest relative step that goes the other."""
+    where every step goes that way, else the largest relative step that goes the other;
+    returned with its scale (as _extreme_margin)."""
     y = np.asarray(y, dtype=float)
     steps = np.diff(y)
     gaps = np.array([_gap(a, b) for a, b in zip(y[:-1], y[1:])])
     wrong = steps <= 0 if increasing else steps >= 0
-    return float(gaps[wrong].max()) if wrong.any() else float(gaps.min())
+    i = int(np.flatnonzero(wrong)[np.argmax(gaps[wrong])]) if wrong.any() else int(np.argmin(gaps))
+    return _margin_scale(y[i], y[i + 1])
+
+
+def _margin_scale(a, b):
+    return _gap(a, b), max(abs(float(a)), abs(float(b)))
+
+
+def _split(pairs):
+    """{part: (margin, scale)} -> ({part: margin}, {part: scale})."""
+    return {k: m for k, (m, _) in pairs.items()}, {k: sc for k, (_, sc) in pairs.items()}
 
 
 def _sorted(x, *ys):
@@ -528,9 +541,11 @@ def _undecided(x, *ys, need=()):
     return f"no point at {', '.join(f'{v:g}' for v in missing)}" if missing else ""
 
 
-def _decided(parts, found, margins=None, quantities=None):
-    return Check(REPRODUCED if all(parts.values()) else NOT_REPRODUCED, found, parts, dict(margins or {}),
-                 dict(quantities or {}))
+def _decided(parts, found, pairs=None, quantities=None):
+    """A decided Check; pairs: {part: (margin, scale)} (a margin NaN for a part without one)."""
+    margins, scales = _split(pairs or {})
+    return Check(REPRODUCED if all(parts.values()) else NOT_REPRODUCED, found, parts, margins,
+                 dict(quantities or {}), scales)
 
 
 def _rises(x, y, decreasing=True):
@@ -550,8 +565,8 @@ def floating_immersion_check(d1, reflected_height, transmitted_height_1, at=0.10
     i = int(np.argmin(np.abs(d1 - at)))
     k_hr, k_ht = f"argmax Hr at d1 = {at:g} m", f"argmin Ht1 at d1 = {at:g} m"
     parts = {k_hr: bool(np.isclose(d_hr, at, atol=_ATOL_M)), k_ht: bool(np.isclose(d_ht, at, atol=_ATOL_M))}
-    margins = {k_hr: _extreme_margin(hr, i), k_ht: _extreme_margin(ht, i, largest=False)}
-    return _decided(parts, f"argmax Hr at d1 = {d_hr:g} m, argmin Ht1 at d1 = {d_ht:g} m", margins,
+    pairs = {k_hr: _extreme_margin(hr, i), k_ht: _extreme_margin(ht, i, largest=False)}
+    return _decided(parts, f"argmax Hr at d1 = {d_hr:g} m, argmin Ht1 at d1 = {d_ht:g} m", pairs,
                     {k_hr: "Hr_cm", k_ht: "Ht1_cm"})
 
 
@@ -583,12 +598,13 @@ def fixed_immersion_check(d1, reflected_height, transmitted_height_1, from_d1=0.
     d_ht = d1[np.argmin(ht)]
     k_hr, k_ht = f"Hr falls with d1 for d1 >= {from_d1:g} m", f"argmin Ht1 at d1 = {at:g} m"
     parts = {k_hr: bool(falls), k_ht: bool(np.isclose(d_ht, at, atol=_ATOL_M))}
-    margins = {k_hr: float("nan"), k_ht: _extreme_margin(ht, int(np.argmin(np.abs(d1 - at))), largest=False)}
+    pairs = {k_hr: (float("nan"), float("nan")),
+             k_ht: _extreme_margin(ht, int(np.argmin(np.abs(d1 - at))), largest=False)}
     rises = _rises(d1[deep], hr[deep])
     steps = "strictly" if not rises else f"not strictly (rises from d1 = {'; '.join(rises)} m)"
     return _decided(parts, f"Hr for d1 >= {from_d1:g} m: rank correlation {rho:.2f} (trend needs <= "
-                           f"{max_rank_correlation:g}), falls {steps}; argmin Ht1 at d1 = {d_ht:g} m", margins,
-                    {k_hr: "Hr_cm", k_ht: "Ht1_cm"})
+                           f"{max_rank_correlation:g}), falls {steps}; argmin Ht1 at d1 = {d_ht:g} m", pairs,
+                    {k_ht: "Ht1_cm"})  # the trend has no margin, so no spread to weigh it against
 
 
 def relative_length_check(relative_length, reflected_height, transmitted_height_1, near=0.4, tol=0.05):
@@ -605,9 +621,9 @@ def relative_length_check(relative_length, reflected_height, transmitted_height_
     parts = {k_ht: bool(np.isclose(x_ht, closest) or abs(x_ht - near) <= tol + 1e-12),
              k_hr: bool(np.isclose(x_hr, x_ht))}
     i_ht = int(np.argmin(ht)) if parts[k_ht] else int(np.argmin(np.abs(x - near)))
-    margins = {k_ht: _extreme_margin(ht, i_ht, largest=False), k_hr: _extreme_margin(hr, int(np.argmin(ht)))}
+    pairs = {k_ht: _extreme_margin(ht, i_ht, largest=False), k_hr: _extreme_margin(hr, int(np.argmin(ht)))}
     return _decided(parts, f"argmin Ht1 at lf/L = {x_ht:.3g}, argmax Hr at lf/L = {x_hr:.3g} "
-                           f"(study point closest to {near:g}: {closest:.3g})", margins,
+                           f"(study point closest to {near:g}: {closest:.3g})", pairs,
                     {k_ht: "Ht1_cm", k_hr: "Hr_cm"})
 
 
@@ -623,10 +639,10 @@ def density_check(density, transmitted_height_1, sway_range, roll_range):
            "roll range increases": _rises(rho, roll, decreasing=False)}
     failed = [f"{k} fails from {', '.join(v)} kg/m3" for k, v in bad.items() if v]
     found = "; ".join(failed) if failed else "Ht1 decreases and both motion ranges increase with density"
-    margins = {"Ht1 decreases": _monotone_margin(ht, increasing=False),
-               "sway range increases": _monotone_margin(sway, increasing=True),
-               "roll range increases": _monotone_margin(roll, increasing=True)}
-    return _decided({k: not v for k, v in bad.items()}, found, margins,
+    pairs = {"Ht1 decreases": _monotone_margin(ht, increasing=False),
+             "sway range increases": _monotone_margin(sway, increasing=True),
+             "roll range increases": _monotone_margin(roll, increasing=True)}
+    return _decided({k: not v for k, v in bad.items()}, found, pairs,
                     {"Ht1 decreases": "Ht1_cm", "sway range increases": "sway_range_m",
                      "roll range increases": "roll_range_rad"})
 
@@ -660,24 +676,29 @@ SPREAD_TABLE = "tables/run_to_run_spread"
 
 @dataclass(frozen=True)
 class PartSpread:
-    """The run-to-run spread a part's margin is set against: the largest relative spread (a
-    fraction) of the part's numbers over the rerun cases of its study, the case it is at, and
-    how many of the study's cases were rerun."""
+    """The run-to-run spread a part's margin is set against: the largest range (max - min,
+    in the quantity's unit) of the part's numbers over the rerun cases of its study and the
+    case it is at, and that range as a fraction of the margin's scale (the larger of the two
+    numbers the part compares), so that margin and spread are on one scale: the margin
+    exceeds the spread when the gap between the two numbers exceeds how far runs moved one."""
     spread: float
+    range: float
     case: str
-    rerun: int
+    unit: str
 
 
 def part_spreads(check, spread, cases) -> dict:
-    """part -> PartSpread for each part of a check, from the spread frame (None: not measured)."""
-    from .spread import largest_spread
+    """part -> PartSpread for each part of a check with a quantity and a margin, from the
+    spread frame (None: not measured)."""
+    from .spread import QUANTITIES, largest_range
 
-    rerun = 0 if spread is None or spread.empty else int(spread.case[spread.case.isin(list(cases))].nunique())
     out = {}
     for part in check.parts:
-        q = check.quantities.get(part)
-        value, case = largest_spread(spread, q, cases) if q else (float("nan"), "")
-        out[part] = PartSpread(value, case, rerun)
+        q, scale = check.quantities.get(part), check.scales.get(part, float("nan"))
+        if not q or not np.isfinite(scale):
+            continue
+        rng, case = largest_range(spread, q, cases)
+        out[part] = PartSpread(rng / scale if scale > 0 else float("nan"), rng, case, QUANTITIES[q][0])
     return out
 
 
@@ -690,7 +711,8 @@ def _parts_text(check, spreads=None):
         text = f"margin {100 * m:.1f} %" if np.isfinite(m) else ""
         ps = spreads.get(k)
         if ps is not None and np.isfinite(ps.spread):
-            text += ("; " if text else "") + f"run-to-run spread {100 * ps.spread:.1f} % at {ps.case}"
+            text += (("; " if text else "") + f"runs moved it by up to {ps.range:.3g} {ps.unit} at {ps.case}, "
+                     f"{100 * ps.spread:.1f} % on the margin's scale")
         return f" ({text})" if text else ""
     return " ".join(f"{k}: {'yes' if v else 'no'}{margin(k)}." for k, v in check.parts.items())
 
@@ -786,7 +808,7 @@ def conclusions(immersion, length, density, md_path, spread=None):
     spreads = [part_spreads(c, spread, cases) for c, cases in zip(checks, study_members)]
 
     def decisive_spread(check, ps):  # the spread of the numbers the margin compares
-        return 100 * ps[check.margin_part].spread if check.margin_part else float("nan")
+        return 100 * ps[check.margin_part].spread if check.margin_part in ps else float("nan")
     mismatch = paper_floating_mismatch()
     paper_text = (
         [_paper_result("Table 4", paper["Table 4"]), _paper_result("Table 6 floating", paper["Table 6 floating"]),
@@ -827,15 +849,16 @@ def conclusions(immersion, length, density, md_path, spread=None):
         "the same test is run on them to show what it demands of the paper itself (conclusion 2 is "
         "read as a trend because the paper's Table 6 is not strictly monotone; see its test). "
         + _spacing_text(immersion) + "\n\n"
-        "margin_pct is what each verdict turns on (the least relative change of one of our numbers "
-        "that would turn it, in %; see each conclusion's Margin). spread_pct is the largest run-to-run "
-        "spread of the numbers that margin compares (Hr, Ht1 or a motion range), measured by rerunning "
-        "some of the study's cases with a numerical change that leaves the physics as it is "
-        f"({SPREAD_TABLE}, config.yaml spread; the same relative measure, at the study's rerun case "
-        "where it is largest). one_run_settles weighs every part the verdict turns on against its own "
-        "spread: yes where the margins lie beyond (every part of 'reproduced', one failed part of 'not "
-        "reproduced'), no where they do not (one run a case cannot settle the verdict), 'not measured' "
-        "where none of the study's cases was rerun. "
+        "margin_pct is what each verdict turns on: the gap between the two numbers that decide it, "
+        "relative to the larger of them, in % (the least relative change of one of our numbers that "
+        "would turn it; see each conclusion's Margin). spread_pct is, on the same scale, how far those "
+        "numbers (Hr, Ht1 or a motion range) moved between runs: the largest range max - min measured "
+        "by rerunning some of the study's cases with a numerical change that leaves the physics as it "
+        f"is ({SPREAD_TABLE}, config.yaml spread; at the study's rerun case where it is largest), over "
+        "the same larger number. one_run_settles weighs every part the verdict turns on against its "
+        "own spread: yes where the gaps exceed the ranges (every part of 'reproduced', one failed "
+        "part of 'not reproduced'), no where they do not (one run a case cannot settle the verdict), "
+        "'not measured' where none of the study's cases was rerun. "
         + _spread_cases_text(spread) + "\n\n"
         + summary[["conclusion", "verdict", "margin_pct", "spread_pct", "one_run_settles", "paper_verdict",
                    "sph_result"]]
