@@ -92,7 +92,7 @@ spread:
     cfl0.201: {numerics: {cfl: 0.201}}
   cases:    # per profile, study cases by name (the 700 kg/m3 case is in all three studies)
     paper:  # what the conclusions turn on: lf/L 0.41 and 0.377, 700 and 550 kg/m3, and the fixed
-            # body at d1 = 0, where conclusion 2 puts the smallest Ht1 (8 runs, about 1.8 h)
+            # body at d1 = 0, where conclusion 2 puts the smallest Ht1 (8 runs, 1.6 h measured)
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
       - study_lf0.63_T1.0_d1_10cm_rho550_floating
       - study_lf0.58_T1.0_d1_10cm_rho700_floating
