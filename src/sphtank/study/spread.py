@@ -6,16 +6,17 @@ every time step is 0.5 % shorter) end with wave heights and motion ranges a few 
 apart.  One run a case cannot say whether a difference smaller than that is the physics.
 The workflow reruns the cases listed in config.yaml with each replica's change, and this
 module tabulates how far each number moved over the case's runs (its own run and the
-replicas'), as the same relative measure the conclusions' margins use: the largest gap
-between two runs over the larger magnitude, (max - min) / max |value|.
+replicas'): min, max and the relative spread (max - min) / max |value|.  conclusions.md
+weighs each margin against the ranges max - min (largest_range).
 """
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+import yaml
 
 from ..analysis.study import LINES
-from ..output import git_commit, provenance_details, write_text
+from ..output import git_commit, provenance_comment, provenance_details, write_text
 
 CM = 100.0
 
@@ -39,7 +40,7 @@ _COLUMNS = ("case", "quantity", "unit", "what", "min", "max", "spread_pct")
 
 def relative_spread(values) -> float:
     """(max - min) / max |value| over a case's runs: the largest relative gap between two of
-    them, in the measure of table_study's margins; NaN if a value is NaN or fewer than two."""
+    them; NaN if a value is NaN or fewer than two."""
     v = np.asarray(values, dtype=float)
     if v.size < 2 or not np.all(np.isfinite(v)):
         return float("nan")
@@ -121,16 +122,14 @@ def _overrides_text(overrides, prefix="") -> str:
 
 
 def _provenance(runs):
+    """'run <case> / <label>: cfl 0.199, provenance: ...' for every run (output.provenance_comment)."""
     lines = []
     for case, by_run in runs.items():
         for label, a in by_run.items():
-            at = a.attrs
-            yaml = str(at.get("scene_yaml", ""))
-            cfl = next((ln.split(":", 1)[1].strip() for ln in yaml.splitlines() if ln.strip().startswith("cfl:")), "?")
-            lines.append(f"run {case} / {label}: cfl {cfl}, scene {at.get('scene_hash', '?')}, commit "
-                         f"{str(at.get('git_commit', '?'))[:10]}{' (dirty)' if int(at.get('git_dirty', 0) or 0) else ''}, "
-                         f"{float(at.get('wall_time_s', np.nan)):.0f} s wall, {int(at.get('steps', 0))} steps, "
-                         f"{int(at.get('numba_threads', 0))} threads, CPU {at.get('cpu', '?')}")
+            scene = yaml.safe_load(str(a.attrs.get("scene_yaml", ""))) or {}
+            cfl = scene.get("numerics", {}).get("cfl", "?")
+            lines.append(f"run {case} / {label}: cfl {cfl}, "
+                         + provenance_comment(a.attrs, yaml=False, prefix="").strip())
     return lines
 
 
@@ -152,8 +151,9 @@ def table_spread(runs: dict, replicas: dict, profile: str, csv_path, md_path) ->
     text = ("Each case listed in config.yaml spread is rerun with each replica's change of the scene, a "
             "numerical change that leaves the physics as it is, and analysed as the study analyses it "
             "(analysis.nc, the same steady window). One column per run; spread_pct = (max - min) / "
-            "max |value| over the case's runs in %, the measure of conclusions.md's margins: a margin "
-            "below the spread of the numbers it compares is not settled by one run a case. Heights are "
+            "max |value| over the case's runs in %. conclusions.md weighs each margin, a gap between two "
+            "numbers, against the largest range max - min of those numbers here: a gap within it is not "
+            "settled by one run a case. Heights are "
             "the three-gauge ones, Ht1 at W3; the line tensions per metre width (mean, first harmonic, "
             "mean of the period peaks, largest sample). The runs may come from different commits of the "
             "solver (see the provenance), which moves a run at round-off, as the replica's change does.")

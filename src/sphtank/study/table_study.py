@@ -478,13 +478,7 @@ class Check:
         """What the verdict turns on: for 'reproduced' the smallest part margin (one part
         turning turns the verdict), for 'not reproduced' the largest margin among the
         failed parts (all of them have to turn); NaN when undecided or unknown."""
-        if self.verdict == REPRODUCED:
-            values = [m for m in self.margins.values() if np.isfinite(m)]
-            return min(values) if values else float("nan")
-        if self.verdict == NOT_REPRODUCED:
-            failed = [self.margins.get(k, float("nan")) for k, ok in self.parts.items() if not ok]
-            return float("nan") if not failed or not np.all(np.isfinite(failed)) else max(failed)
-        return float("nan")
+        return self.margins[self.margin_part] if self.margin_part else float("nan")
 
 
 def _gap(a, b):
@@ -721,12 +715,17 @@ def _settled_words(settled):
     return {True: "yes", False: "no", None: "not measured"}[settled]
 
 
+def _settled(check, spreads):
+    """check.settled on the parts' PartSpreads (part_spreads)."""
+    return check.settled({k: ps.spread for k, ps in spreads.items()})
+
+
 def _margin_text(check, spreads=None):
     if not np.isfinite(check.margin):
         return ""
     text = (f"**Margin.** The verdict turns on {100 * check.margin:.1f} %: the least relative change of "
             "one number above that would turn it. ")
-    settled = check.settled({k: ps.spread for k, ps in (spreads or {}).items()})
+    settled = _settled(check, spreads or {})
     if settled is None:
         return text + ("The run-to-run spread of the numbers it turns on was not measured for this "
                        f"study (config.yaml spread, {SPREAD_TABLE}), so whether one run a case settles "
@@ -832,8 +831,7 @@ def conclusions(immersion, length, density, md_path, spread=None):
         "verdict": [c.verdict for c in checks],
         "margin_pct": [100 * c.margin for c in checks],
         "spread_pct": [decisive_spread(c, ps) for c, ps in zip(checks, spreads)],
-        "one_run_settles": [_settled_words(c.settled({k: v.spread for k, v in ps.items()}))
-                            for c, ps in zip(checks, spreads)],
+        "one_run_settles": [_settled_words(_settled(c, ps)) for c, ps in zip(checks, spreads)],
         "paper_result": [" ".join(t for t in p if t) for p in paper_text],
         "paper_verdict": paper_verdicts,
     })
