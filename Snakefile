@@ -32,6 +32,7 @@ rule all:
         *([f"results/{PROFILE}/tables/dam_break_front.csv", f"results/{PROFILE}/figures/fig_dam_break_front.png"]
           if "dam_break" in config["engine_cases"] else []),
         *([f"results/{PROFILE}/tables/still_water_hydrostatics.csv"] if "still_water" in config["engine_cases"] else []),
+        expand("results/{profile}/cases/{case}/analysis.nc", profile=PROFILE, case=["fixed_box", "peng2013"]),
         f"results/{PROFILE}/tables/fixed_box_pressure.csv",
         f"results/{PROFILE}/figures/fig03_fixed_box_pressure.png",
         f"results/{PROFILE}/tables/case2_rmse.csv",

@@ -22,7 +22,7 @@ MODEL_ARRAYS = ("cell_of", "cell_start", "cell_fluid", "nbr", "nbr_count", "nbr_
                 "pressure", "pr", "cs")
 MODEL_SCALARS = ("time", "steps", "sorts", "evaluations", "_moved", "_last_step_move", "last_dt",
                  "stable_dt", "limits")
-WAVEMAKER_STATE = ("deviation", "correction", "t_step", "last_eta_reflected")
+WAVEMAKER_STATE = ("deviation", "correction", "t_step", "last_eta_reflected", "last_signal", "stages")
 
 
 class Checkpoint:
@@ -46,7 +46,8 @@ def save(sim, path):
         "f": m.p.f.copy(), "i": m.p.i.copy(),
         "arrays": {k: getattr(m, k).copy() for k in MODEL_ARRAYS},
         "scalars": {k: getattr(m, k) for k in MODEL_SCALARS},
-        "wavemaker": {k: getattr(m.wavemaker, k) for k in WAVEMAKER_STATE if hasattr(m.wavemaker, k)},
+        "wavemaker": {k: _copy(getattr(m.wavemaker, k)) for k in WAVEMAKER_STATE if hasattr(m.wavemaker, k)},
+        "paddle_motion": m.paddle_motion,
         "writers": {name: w.state() for name, w in sim.outputs.items()},
         "bodies": m.bodies.state() if m.bodies is not None else {},
         "wall_time": sim.elapsed(),
@@ -90,7 +91,8 @@ def restore(sim, path) -> bool:
         log.warning(f"{path}: cell lists in {order}, rebuilt in {CELL_ORDER}")
         m.sort()
     for k, v in state["wavemaker"].items():
-        setattr(m.wavemaker, k, v)
+        setattr(m.wavemaker, k, _copy(v))
+    m.paddle_motion = tuple(state.get("paddle_motion", (0.0, 0.0)))
     if m.bodies is not None:
         m.bodies.load_state(state.get("bodies", {}))
         m.bodies.refresh_index(m.p)
@@ -100,6 +102,10 @@ def restore(sim, path) -> bool:
     sim.resumed_wall_time = state["wall_time"]
     log.info(f"resumed from {path} at t = {m.time:.4f} s, step {m.steps}")
     return True
+
+
+def _copy(v):
+    return v.copy() if hasattr(v, "copy") else v
 
 
 __all__ = ["Checkpoint", "save", "restore"]

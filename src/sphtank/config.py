@@ -340,6 +340,7 @@ def validate(doc: dict) -> dict:
     doc["water"].setdefault("x_max", doc["tank"]["length"])
     if "absorption" in doc.get("wavemaker", {}):
         doc["wavemaker"]["absorption"].setdefault("gauge_offset", 5 * doc["numerics"]["dx"])
+        doc["wavemaker"]["absorption"].setdefault("gauge_width", doc["numerics"]["h_over_dx"] * doc["numerics"]["dx"])
     if "wavemaker" in doc and doc["water"]["x_min"] < doc["wavemaker"]["x"]:
         doc["water"]["x_min"] = doc["wavemaker"]["x"]  # the water starts at the paddle face
     doc["numerics"].setdefault("sound_speed_depth", doc["water"]["depth"])
@@ -418,6 +419,16 @@ def _check_geometry(doc: dict) -> dict:
             if wm.get("type", "piston") != "piston" or "motion_file" in wm:
                 problems.append("wavemaker.absorption: only for a piston driven by theory "
                                 "(wavemaker.type = piston, no motion_file)")
+            if ab.get("filter_order") == 1:
+                problems.append("wavemaker.absorption.filter_order = 1: its lag compensation would use the raw "
+                                "gauge's rate; must be 0 or 2-8")
+            elif ab.get("filter_order") == 0 and ab.get("near_field"):
+                problems.append("wavemaker.absorption.filter_order = 0: the near-field gain (near_field: true) "
+                                "acts through the filter's rate; set filter_order >= 2 or near_field: false")
+            if ab.get("gauge_offset", 0.0) - 0.5 * ab.get("gauge_width", 0.0) < 0.0:
+                problems.append(f"wavemaker.absorption.gauge_width = {ab.get('gauge_width')!r}: the gauge would "
+                                f"reach behind the paddle face; must be <= 2 gauge_offset = "
+                                f"{2 * ab.get('gauge_offset', 0.0):.4g}")
         if wm.get("type") == "flap" and wm.get("hinge_height", 0.0) >= doc["water"]["depth"]:
             problems.append(f"wavemaker.hinge_height = {wm['hinge_height']!r}: must be below the still "
                             f"water level (< water.depth = {doc['water']['depth']!r})")

@@ -90,12 +90,13 @@ class Model:
                                                                           dtype=np.int8)
         self.scheme = integrator.make(num)
         wm = scene.wavemaker
-        self.wavemaker = None if wm is None else wavemaker.make(wm, scene.water.depth, fl.gravity)
+        self.wavemaker = None if wm is None else wavemaker.make(wm, scene.water.depth, fl.gravity, h)
         self._flap = wm is not None and wm.type == "flap"
         self._absorbing = isinstance(self.wavemaker, wavemaker.AbsorbingPiston)
         if self._absorbing:
-            self._gauge_x = np.array([wm.x + self.wavemaker.gauge_offset])
-            self._gauge_eta = np.zeros(1)
+            self._gauge_x = wm.x + self.wavemaker.gauge_points
+            self._gauge_eta = np.zeros(self._gauge_x.size)
+        self.paddle_motion = (0.0, 0.0)  # the paddle's displacement (m) or angle (rad) and its rate, as last applied
         # free bodies and their moorings: only when the scene has them
         self.bodies = RigidBodies(scene, p) if any(b.is_free for b in scene.bodies) else None
         self.time = 0.0
@@ -191,6 +192,7 @@ class Model:
             self.bodies.place(self.p)
         if self.wavemaker is not None:
             value, rate = self.wavemaker.motion(t)
+            self.paddle_motion = (value, rate)
             p = self.p
             if self._flap:
                 move_flap(p.x, p.y, p.vx, p.vy, p.x_ref, p.y_ref, p.kind, self.scene.wavemaker.x,
@@ -240,7 +242,7 @@ class Model:
             p, k = self.p, self.k
             surface_elevation(self._gauge_x, p.x, p.y, p.rho, p.mass, self.pressure, p.kind,
                               self.cell_start, k, k.span, self.bounds[3], self._gauge_eta)
-            self.wavemaker.start_step(self.time, dt, self._gauge_eta[0] - self.scene.water.depth)
+            self.wavemaker.start_step(self.time, dt, _mean_finite(self._gauge_eta) - self.scene.water.depth)
         self.stable_dt = dt
         return dt
 
@@ -260,3 +262,9 @@ class Model:
         self.time += dt
         self.steps += 1
         self.last_dt = dt
+
+
+def _mean_finite(values) -> float:
+    """Mean of the finite entries (NaN when none: a dry gauge)."""
+    ok = np.isfinite(values)
+    return float(values[ok].mean()) if ok.any() else math.nan

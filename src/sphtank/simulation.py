@@ -105,7 +105,8 @@ class TimeSeriesWriter:
         self._bx0, self._by0 = self._bxc.copy(), self._byc.copy()
         self.rows = {k: [] for k in ("time", "step", "dt", "elevation", "pressure", "coverage", "loads",
                                      "motion", "velocity", "tension",
-                                     "mass", "ke", "pe", "dev", "vmax", "n_fluid", "x_min", "x_max", "y_max")}
+                                     "mass", "ke", "pe", "dev", "vmax", "n_fluid", "x_min", "x_max", "y_max",
+                                     "paddle", "absorption")}
         self.attrs = dict(attrs or {})
 
     def __call__(self, sim):
@@ -152,6 +153,10 @@ class TimeSeriesWriter:
         r["x_min"].append(x_min)
         r["x_max"].append(x_max)
         r["y_max"].append(y_max)
+        r["paddle"].append(m.paddle_motion)
+        wm = m.wavemaker if m._absorbing else None
+        r["absorption"].append((wm.last_eta_reflected, wm.last_signal, wm.correction) if wm is not None
+                               else (math.nan,) * 3)
 
     def state(self):
         return {k: list(v) for k, v in self.rows.items()}
@@ -159,7 +164,8 @@ class TimeSeriesWriter:
     def load_state(self, st):
         n = len(st["time"])
         # a checkpoint written before a diagnostic existed resumes with NaN for its rows so far
-        self.rows = {k: list(st[k]) if k in st else [np.nan] * n for k in self.rows}
+        blank = {"paddle": (np.nan,) * 2, "absorption": (np.nan,) * 3}
+        self.rows = {k: list(st[k]) if k in st else [blank.get(k, np.nan)] * n for k in self.rows}
 
     def dataset(self) -> xr.Dataset:
         r = self.rows
@@ -193,6 +199,7 @@ class TimeSeriesWriter:
             body_vars["line_tension"] = (("time", "line"), np.array(r["tension"]).reshape(nt, len(lines)),
                                          {"units": "N m-1", "long_name": "mooring line tension per unit width "
                                           "(tension-only spring, T = max(0, T0 + k (l - l_initial)) + c dl/dt)"})
+        body_vars.update(self._paddle_vars(nt))
         ds = xr.Dataset(
             {
                 **body_vars,
@@ -237,6 +244,33 @@ class TimeSeriesWriter:
         )
         ds.attrs.update(self.attrs)
         return ds
+
+    def _paddle_vars(self, nt):
+        """The paddle's motion as applied and, with active absorption, what drove its correction."""
+        wm = self.model.scene.wavemaker
+        if wm is None:
+            return {}
+        motion = np.array(self.rows["paddle"], dtype=float).reshape(nt, 2)
+        flap = wm.type == "flap"
+        out = {
+            "paddle_displacement": ("time", motion[:, 0],
+                                    {"units": "rad" if flap else "m",
+                                     "long_name": "flap angle, top towards +x" if flap
+                                     else "piston displacement from its rest position"}),
+            "paddle_velocity": ("time", motion[:, 1],
+                                {"units": "rad s-1" if flap else "m s-1",
+                                 "long_name": "flap angular velocity" if flap else "piston velocity"}),
+        }
+        if self.model._absorbing:
+            ab = np.array(self.rows["absorption"], dtype=float).reshape(nt, 3)
+            out["absorption_elevation"] = ("time", ab[:, 0], {
+                "units": "m", "long_name": "reflected elevation eta_R = eta_M - eta_T at the absorption gauge, "
+                "unfiltered (8.7, 8.13)"})
+            out["absorption_signal"] = ("time", ab[:, 1], {
+                "units": "m", "long_name": "filtered and compensated elevation e_c the gain acts on (8.14-8.16)"})
+            out["absorption_velocity"] = ("time", ab[:, 2], {
+                "units": "m s-1", "long_name": "paddle velocity beyond the target, u_c + u_d (8.8, 8.10)"})
+        return out
 
     def finalize(self, sim, status: str):
         ds = self.dataset()
@@ -288,6 +322,33 @@ class SnapshotWriter:
             "time": ("snapshot", np.array(self.times), {"units": "s", "long_name": "simulated time"}),
             "step": ("snapshot", np.array(self.steps, dtype=np.int64), {"long_name": "step number"}),
             "particle": ("particle", np.arange(n), {"long_name": "particle id"})})
+
+    def _paddle_vars(self, nt):
+        """The paddle's motion as applied and, with active absorption, what drove its correction."""
+        wm = self.model.scene.wavemaker
+        if wm is None:
+            return {}
+        motion = np.array(self.rows["paddle"], dtype=float).reshape(nt, 2)
+        flap = wm.type == "flap"
+        out = {
+            "paddle_displacement": ("time", motion[:, 0],
+                                    {"units": "rad" if flap else "m",
+                                     "long_name": "flap angle, top towards +x" if flap
+                                     else "piston displacement from its rest position"}),
+            "paddle_velocity": ("time", motion[:, 1],
+                                {"units": "rad s-1" if flap else "m s-1",
+                                 "long_name": "flap angular velocity" if flap else "piston velocity"}),
+        }
+        if self.model._absorbing:
+            ab = np.array(self.rows["absorption"], dtype=float).reshape(nt, 3)
+            out["absorption_elevation"] = ("time", ab[:, 0], {
+                "units": "m", "long_name": "reflected elevation eta_R = eta_M - eta_T at the absorption gauge, "
+                "unfiltered (8.7, 8.13)"})
+            out["absorption_signal"] = ("time", ab[:, 1], {
+                "units": "m", "long_name": "filtered and compensated elevation e_c the gain acts on (8.14-8.16)"})
+            out["absorption_velocity"] = ("time", ab[:, 2], {
+                "units": "m s-1", "long_name": "paddle velocity beyond the target, u_c + u_d (8.8, 8.10)"})
+        return out
 
     def finalize(self, sim, status: str):
         ds = self.dataset()

@@ -152,8 +152,9 @@ def read_motion_file(path):
     return data
 
 
-def make(wm, depth, g):
-    """The motion of a scene's wavemaker section (config.Wavemaker)."""
+def make(wm, depth, g, h=None):
+    """The motion of a scene's wavemaker section (config.Wavemaker); h (m), the smoothing
+    length, spaces the absorption gauge's points."""
     if wm.motion_file is not None:
         return FromFile(wm.motion_file)
     if wm.type == "flap":
@@ -165,63 +166,126 @@ def make(wm, depth, g):
     ab = wm.absorption
     if ab is None or not ab.get("enabled", False):
         return piston
-    return AbsorbingPiston(piston, depth, g, gauge_offset=ab["gauge_offset"],
+    return AbsorbingPiston(piston, depth, g, gauge_points=gauge_points(ab["gauge_offset"], ab["gauge_width"], h),
                            gain=ab["gain"], drift_periods=ab["drift_periods"],
-                           limit_acceleration=ab["limit_acceleration"], filter_time=ab.get("filter_time", 0.0))
+                           limit_acceleration=ab["limit_acceleration"], near_field=ab["near_field"],
+                           filter_order=ab["filter_order"], filter_cutoff=ab["filter_cutoff"],
+                           second_order=wm.second_order)
+
+
+def gauge_points(offset, width, h):
+    """Distances (m) from the paddle's rest face of the points whose mean surface elevation
+    is the absorption gauge: `offset` alone when width is 0, otherwise 1 + 2 ceil(width/h)
+    points spread evenly over [offset - width/2, offset + width/2] (at most h/2 apart)."""
+    if width <= 0.0 or h is None:
+        return np.array([float(offset)])
+    n = 1 + 2 * int(math.ceil(width / h - 1e-9))
+    return offset + width * (np.arange(n) / (n - 1) - 0.5)
 
 
 class AbsorbingPiston:
-    """A piston with active wave absorption (method.md 8.7-8.11), switched on after the ramp.
+    """A piston with active wave absorption (method.md 8.7-8.11 and 8.13-8.16), switched on
+    after the ramp.
 
     The paddle follows the target motion plus a deviation D(t):
         X(t) = X_T(t) + D,   U(t) = U_T(t) + u_c + u_d,   dD/dt = u_c + u_d,
-    with the absorbing velocity u_c = -G eta_R (8.8), eta_R = eta_M - eta_T the wave
-    reflected back to the paddle at a gauge just in front of it (8.7), and the drift
-    correction u_d = -D / (C_T T), which pulls the paddle back to its target motion over
-    C_T periods (a proportional form; DualSPHysics's 8.10 adds a power-law displacement
-    once the drift exceeds a fraction of the stroke).  The gain G is omega / m1(kd), exact
-    for a regular wave of the paddle's frequency, or sqrt(g/d), the shallow-water gain of
-    (8.8).  The change of u_c + u_d per step is limited to `limit_acceleration` times the
-    largest theoretical paddle acceleration (8.11).  With `filter_time` tau > 0, eta_R passes
-    a first-order low-pass filter, e <- e + (1 - exp(-dt/tau)) (eta_R - e), before the gain
-    (not in method.md; a phase lag of atan(omega tau) at the wave's frequency).  eta_T is the first-order target
-    elevation at the gauge, (H/2) f(t) cos(omega t + delta - k x_g) with x_g measured
-    from the paddle's rest face.
+    with the drift correction u_d = -D / (C_T T), which pulls the paddle back to its target
+    motion over C_T periods, and the absorbing velocity u_c = -G e_c(t) (8.8): G = omega /
+    m1(kd), exact for a regular wave of the paddle's frequency (or sqrt(g/d), the
+    shallow-water gain), and e_c the reflected elevation eta_R = eta_M - eta_T at the gauge
+    (8.7), filtered and carried to the paddle face (8.14-8.16):
+
+    - eta_M is the mean surface elevation over the gauge's points (gauge_points), so that
+      no single particle's jitter reaches the paddle; eta_T is the target wave there, first
+      order with the paddle's evanescent near field (8.13) and, for a second-order paddle,
+      the Stokes bound harmonic, all times the ramp;
+    - eta_R passes `filter_order` N first-order low-pass stages of time constant tau =
+      1 / (filter_cutoff omega): nothing of the water column's acoustic modes (c0 / 4d, 10 Hz
+      at c0 = 10 sqrt(g d)) or of particle noise reaches the paddle;
+    - e_c = alpha e_N + beta (de_N/dt) / omega, with alpha + i beta chosen so that at the
+      wave's frequency e_c is the reflected wave at the paddle face: the filter's lag and
+      loss, the gauge's distance from the face, the correction's own near field and the
+      drift correction's lead are all undone there (8.16).  The derivative is the last
+      stage's exact rate (e_{N-1} - e_N) / tau, no finite difference of noisy samples.
+
+    With near_field false and filter_order 0 this is the plain form of method.md (8.8) as
+    DualSPHysics writes it.  The change of u_c + u_d per step is limited to
+    `limit_acceleration` times the largest theoretical paddle acceleration (8.11).
     """
 
-    def __init__(self, piston: Piston, depth, g, gauge_offset, gain="frequency",
-                 drift_periods=4.0, limit_acceleration=2.0, filter_time=0.0):
+    def __init__(self, piston: Piston, depth, g, gauge_points, gain="frequency", drift_periods=4.0,
+                 limit_acceleration=2.0, near_field=True, filter_order=4, filter_cutoff=4.0,
+                 second_order=False):
         self.piston = piston
-        k = linear_waves.wavenumber(2.0 * math.pi / piston.omega, depth, g)
+        omega = piston.omega
+        period = 2.0 * math.pi / omega
+        k = linear_waves.wavenumber(period, depth, g)
         self.k = float(k)
         m1 = float(linear_waves.piston_height_to_stroke(k * depth))
-        self.gain = piston.omega / m1 if gain == "frequency" else math.sqrt(g / depth)
+        self.gain = omega / m1 if gain == "frequency" else math.sqrt(g / depth)
         self.amplitude = 0.5 * m1 * piston.stroke  # first-order wave amplitude of the stroke used, m
-        self.gauge_offset = gauge_offset
-        self.drift_time = drift_periods * 2.0 * math.pi / piston.omega
-        self.max_dudt = limit_acceleration * 0.5 * piston.stroke * piston.omega**2
+        xs = np.atleast_1d(np.asarray(gauge_points, dtype=float))
+        self.gauge_points = xs
+        self.gauge_offset = float(xs.mean())
+        near = (np.asarray(linear_waves.piston_near_field(xs, period, depth, g=g)) if near_field
+                else np.zeros(xs.shape, dtype=complex))
+        # target at the gauge: first order (progressive, near field) and the bound second harmonic;
+        # the progressive part's envelope arrives a group delay after the paddle's
+        self._target_wave = self.amplitude * complex(np.mean(np.exp(-1j * k * xs)))
+        self._target_near = self.amplitude * complex(np.mean(near))
+        a2 = float(linear_waves.stokes2_amplitude(2.0 * self.amplitude, period, depth, g)) if second_order else 0.0
+        self._target2 = a2 * complex(np.mean(np.exp(-2j * k * xs)))
+        self.group_delay = float(xs.mean() / linear_waves.group_speed(period, depth, g))
+        self.drift_time = drift_periods * period
+        self.max_dudt = limit_acceleration * 0.5 * piston.stroke * omega**2
+        self.filter_order = int(filter_order)
+        self.filter_time = 1.0 / (filter_cutoff * omega) if self.filter_order > 0 else 0.0
+        if self.filter_order == 1 or (near_field and self.filter_order == 0):
+            raise ValueError("wavemaker.absorption: filter_order must be 0 (with near_field false) or >= 2")
+        # the complex factor e_c / eta_R that makes u_c = -G eta_R(face) at omega (8.16)
+        wanted = 1.0 / complex(np.mean(np.exp(1j * k * xs) - near)) if near_field else 1.0
+        if self.filter_order > 0:
+            lag = (1.0 + 1j * omega * self.filter_time) ** (-self.filter_order)
+            drift = 1j * omega * self.drift_time / (1.0 + 1j * omega * self.drift_time)
+            c = wanted / (lag * drift)
+        else:
+            c = 1.0
+        self.alpha, self.beta = float(c.real), float(c.imag)
+        self.stages = np.zeros(max(self.filter_order, 1))  # e_1 .. e_N, m
         self.deviation = 0.0  # D, m
         self.correction = 0.0  # u_c + u_d of the current step, m/s
         self.t_step = 0.0
-        self.last_eta_reflected = 0.0  # eta_R as the gain sees it (filtered when filter_time > 0), m
-        self.filter_time = float(filter_time)
+        self.last_eta_reflected = 0.0  # eta_R at the gauge, unfiltered, m
+        self.last_signal = 0.0  # e_c, the elevation the gain acts on, m
 
     def target_elevation(self, t):
-        """eta_T at the absorption gauge (m)."""
-        f, _ = envelope(t, self.piston.ramp_time, self.piston.stop_time)
-        return f * self.amplitude * math.cos(self.piston.omega * t + self.piston.phase
-                                             - self.k * self.gauge_offset)
+        """eta_T at the absorption gauge (m), mean over its points (8.13).  While the ramp
+        f(t) changes, the paddle's velocity f U_0 + f' X_0 has the complex amplitude
+        (f - i f'/omega) U_0, and the progressive wave carries it a group delay x_g / Cg
+        late (the near field follows the paddle at once)."""
+        w, ramp, stop = self.piston.omega, self.piston.ramp_time, self.piston.stop_time
+        z = complex(math.cos(w * t + self.piston.phase), math.sin(w * t + self.piston.phase))
+        f, df = envelope(t, ramp, stop)
+        fd, dfd = envelope(t - self.group_delay, ramp, stop)
+        first = (self._target_wave * complex(fd, -dfd / w) + self._target_near * complex(f, -df / w)) * z
+        return first.real + fd * fd * (self._target2 * z * z).real
 
     def start_step(self, t, dt_guess, eta_measured):
         """Set the correction velocity for the step from t, given eta_M at the gauge (m)."""
-        uc = 0.0
-        if t >= self.piston.ramp_time and math.isfinite(eta_measured):
-            eta_r = eta_measured - self.target_elevation(t)
-            if self.filter_time > 0.0:
-                a = 1.0 - math.exp(-max(dt_guess, 0.0) / self.filter_time)
-                eta_r = self.last_eta_reflected + a * (eta_r - self.last_eta_reflected)
-            self.last_eta_reflected = eta_r
-            uc = -self.gain * self.last_eta_reflected
+        if math.isfinite(eta_measured):
+            self.last_eta_reflected = eta_measured - self.target_elevation(t)
+        e = self.stages
+        if self.filter_order > 0:
+            a = 1.0 - math.exp(-max(dt_guess, 0.0) / self.filter_time)
+            feed = self.last_eta_reflected
+            for n in range(self.filter_order):
+                e[n] += a * (feed - e[n])
+                feed = e[n]
+            rate = (e[-2] - e[-1]) / self.filter_time
+            self.last_signal = self.alpha * e[-1] + self.beta * rate / self.piston.omega
+        else:
+            self.last_signal = self.last_eta_reflected
+        uc = -self.gain * self.last_signal if t >= self.piston.ramp_time else 0.0
         ud = -self.deviation / self.drift_time
         new = uc + ud
         dmax = self.max_dudt * max(dt_guess, 1e-12)

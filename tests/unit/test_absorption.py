@@ -1,57 +1,136 @@
-"""The absorbing piston's controller (wavemaker.AbsorbingPiston, method.md 8.7-8.11)."""
+"""The absorbing piston's controller (wavemaker.AbsorbingPiston, method.md 8.7-8.16),
+closed around linear wavemaker theory instead of SPH: at the wave's frequency the water
+in front of the paddle answers the paddle's correction with its progressive wave and its
+evanescent near field (theory.linear_waves.piston_near_field), so the loop's steady state
+and the paddle's reflection coefficient follow exactly."""
 import math
 
 import numpy as np
 import pytest
 
-from sphtank.wavemaker import AbsorbingPiston, Piston
+from sphtank.theory import linear_waves
+from sphtank.wavemaker import AbsorbingPiston, Piston, gauge_points
 
-T, D, G = 1.0, 0.6, 9.81
+D, G = 0.6, 9.81
 
 
-def _paddle(filter_time=0.0):
+def _paddle(T=1.0, offset=0.1, width=0.03, h=0.03, **kw):
     piston = Piston.for_wave(0.04, T, D, G, ramp_periods=2.0, second_order=False)
-    return AbsorbingPiston(piston, D, G, gauge_offset=0.1, limit_acceleration=1e9, filter_time=filter_time)
+    return AbsorbingPiston(piston, D, G, gauge_points=gauge_points(offset, width, h), limit_acceleration=1e9, **kw)
 
 
-def _reflected(paddle, t, eta_r):
-    # the elevation the gauge would read for a reflected wave eta_r on top of the target
-    return paddle.target_elevation(t) + eta_r
-
-
-def test_unfiltered_gain_acts_on_the_reflected_wave_at_once():
-    paddle = _paddle()
-    t = 2.5  # after the ramp
-    paddle.start_step(t, 1e-4, _reflected(paddle, t, 0.01))
-    assert paddle.last_eta_reflected == pytest.approx(0.01, rel=1e-12)
-    assert paddle.correction == pytest.approx(-paddle.gain * 0.01 - paddle.deviation / paddle.drift_time, rel=1e-12)
-
-
-@pytest.mark.parametrize("tau", [0.01, 0.05])
-def test_filter_is_first_order_low_pass_with_its_time_constant(tau):
-    # a step of the reflected elevation: the filtered eta_R rises as 1 - exp(-t / tau)
-    paddle = _paddle(filter_time=tau)
-    t, dt = 2.5, 2e-4
-    for _ in range(int(round(tau / dt))):
-        paddle.start_step(t, dt, _reflected(paddle, t, 0.01))
-        paddle.end_step(dt)
-        t += dt
-    assert paddle.last_eta_reflected == pytest.approx(0.01 * (1.0 - math.exp(-1.0)), rel=1e-9)
-
-
-def test_filter_passes_the_waves_frequency_with_its_lag():
-    # a reflected wave of the paddle's frequency: amplitude 1/sqrt(1 + (w tau)^2), lag atan(w tau)
-    tau, dt = 0.02, 2e-4
+def _closed_loop(paddle, incoming, T, t_end=40.0, dt=2e-4):
+    """Step the controller against linear theory: an incoming wave of complex amplitude
+    `incoming` at the paddle face (eta_in = Re[I e^{i k x} e^{i w t}]), its reflection from
+    the paddle as a wall, and the outgoing wave and near field of the paddle's correction
+    u_c, all evaluated at the gauge's points.  The target wave is left out (linear
+    superposition: it is subtracted exactly).  Returns the outgoing wave's complex
+    amplitude at the face, I + (m1 / w) U_c, from the last 10 periods."""
     w = 2.0 * math.pi / T
-    paddle = _paddle(filter_time=tau)
-    ts = np.arange(2.0, 8.0, dt)
-    out = np.empty_like(ts)
+    k = linear_waves.wavenumber(T, D)
+    m1 = linear_waves.piston_height_to_stroke(k * D)
+    xs = paddle.gauge_points
+    wall = np.mean(np.exp(1j * k * xs) + np.exp(-1j * k * xs))
+    radiated = (m1 / w) * np.mean(np.exp(-1j * k * xs) + linear_waves.piston_near_field(xs, T, D))
+    ts = np.arange(0.0, t_end, dt)
+    u = np.empty_like(ts)
     for n, t in enumerate(ts):
-        paddle.start_step(t, dt, _reflected(paddle, t, 0.01 * math.cos(w * t)))
+        # the correction's own wave at the gauge from its velocity and displacement, exact at
+        # w: Re[c U e^{iwt}] = Re(c) u - w Im(c) X for u = dX/dt
+        z = np.exp(1j * w * t)
+        eta = (incoming * wall * z).real + radiated.real * paddle.correction - w * radiated.imag * paddle.deviation
+        paddle.start_step(t, dt, paddle.target_elevation(t) + eta)
         paddle.end_step(dt)
-        out[n] = paddle.last_eta_reflected
-    late = ts >= 4.0
+        u[n] = paddle.correction
+    late = ts >= t_end - 10 * T
     c, s = np.cos(w * ts[late]), np.sin(w * ts[late])
-    a, b = np.linalg.lstsq(np.c_[c, s], out[late], rcond=None)[0]
-    assert math.hypot(a, b) == pytest.approx(0.01 / math.sqrt(1.0 + (w * tau) ** 2), rel=2e-3)
-    assert math.atan2(b, a) == pytest.approx(math.atan(w * tau), abs=2e-3)
+    a, b = np.linalg.lstsq(np.c_[c, s], u[late], rcond=None)[0]
+    return incoming + (m1 / w) * complex(a, -b)  # U_c = a - i b for u = a cos + b sin
+
+
+@pytest.mark.parametrize("T", [1.0, 2.0])
+def test_paddle_absorbs_an_incoming_wave_of_its_frequency_to_under_1pct(T):
+    paddle = _paddle(T=T)
+    out = _closed_loop(paddle, 0.01, T)
+    assert abs(out) / 0.01 < 0.01
+
+
+def test_plain_gain_of_8_8_reflects_over_a_fifth_at_T1_with_the_gauge_a_sixth_wavelength_out():
+    # the formula of method.md (8.8) as DualSPHysics writes it: eta_T progressive only, no
+    # filter: the gauge's distance (k x_g = 0.41 rad) and the correction's own near field
+    # (E = -0.22 i at 0.1 m) leave about 30 % of the incoming wave reflected
+    paddle = _paddle(T=1.0, width=0.0, near_field=False, filter_order=0)
+    out = _closed_loop(paddle, 0.01, 1.0, t_end=30.0)
+    assert 0.2 < abs(out) / 0.01 < 0.4
+
+
+@pytest.mark.parametrize("f, bound", [(10.1, 0.1), (20.0, 0.02)])
+def test_acoustic_band_reaches_the_paddle_attenuated(f, bound):
+    # the water column's first acoustic mode c0 / (4 d) = 10.1 Hz at c0 = 10 sqrt(g d):
+    # its share of the gauge's signal reaches the correction velocity at under a tenth of
+    # the unfiltered gain's response
+    paddle = _paddle()
+    dt = 2e-4
+    ts = np.arange(0.0, 6.0, dt)
+    u = np.empty_like(ts)
+    for n, t in enumerate(ts):
+        paddle.start_step(t, dt, paddle.target_elevation(t) + 1e-3 * math.cos(2 * math.pi * f * t))
+        paddle.end_step(dt)
+        u[n] = paddle.correction
+    late = ts >= 3.0
+    c, s = np.cos(2 * math.pi * f * ts[late]), np.sin(2 * math.pi * f * ts[late])
+    a, b = np.linalg.lstsq(np.c_[c, s], u[late], rcond=None)[0]
+    assert math.hypot(a, b) / (paddle.gain * 1e-3) < bound
+
+
+def test_target_at_the_gauge_is_linear_theory_with_the_near_field():
+    # after the ramp: eta_T = Re[a (e^{-ikx} + E(x)) e^{i w t}] averaged over the gauge's points
+    T = 1.0
+    paddle = _paddle(T=T)
+    k = linear_waves.wavenumber(T, D)
+    xs = paddle.gauge_points
+    theory = paddle.amplitude * np.mean(np.exp(-1j * k * xs) + linear_waves.piston_near_field(xs, T, D))
+    for t in (3.0, 3.3, 4.71):
+        assert paddle.target_elevation(t) == pytest.approx((theory * np.exp(2j * math.pi * t / T)).real,
+                                                           abs=1e-12)
+
+
+def test_near_field_matches_a_direct_projection_on_the_evanescent_modes():
+    # E(x) = i sum_n q_n e^{-k_n x} / q_0 with q the projection of a uniform velocity on each
+    # mode times its surface value, here by quadrature over the depth
+    T, x = 1.0, 0.1
+    w = 2 * math.pi / T
+    z = np.linspace(-D, 0.0, 20001)
+    k = linear_waves.wavenumber(T, D)
+    f0 = np.cosh(k * (z + D))
+    q0 = np.trapezoid(f0, z) / np.trapezoid(f0 * f0, z) * f0[-1] / k
+    total = 0.0
+    for n in range(1, 200):
+        lo, hi = (n - 0.5) * math.pi / D, n * math.pi / D
+        for _ in range(80):  # bisection on w^2 + g q tan(q d) = 0
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if w * w + G * mid * math.tan(mid * D) < 0 else (lo, mid)
+        kn = 0.5 * (lo + hi)
+        fn = np.cos(kn * (z + D))
+        total += np.trapezoid(fn, z) / np.trapezoid(fn * fn, z) * fn[-1] / kn * math.exp(-kn * x)
+    assert linear_waves.piston_near_field(x, T, D) == pytest.approx(1j * total / q0, abs=2e-4)
+
+
+def test_near_field_is_in_phase_with_the_displacement_and_vanishes_far_from_the_paddle():
+    E = linear_waves.piston_near_field(np.array([0.0, 0.05, 0.1, 0.2, 1.0]), 1.0, D)
+    assert np.allclose(E.real, 0.0)
+    assert np.all(np.diff(np.abs(E)) < 0) and abs(E[-1]) < 0.01
+    assert -0.36 < E[0].imag < -0.34  # kd = 2.45
+
+
+def test_filter_state_starts_at_zero_and_the_ramp_keeps_the_correction_off():
+    paddle = _paddle()
+    paddle.start_step(1.0, 1e-4, paddle.target_elevation(1.0) + 0.01)
+    assert paddle.correction == 0.0 and paddle.last_eta_reflected == pytest.approx(0.01)
+
+
+@pytest.mark.parametrize("order", [1])
+def test_a_single_stage_is_refused(order):
+    piston = Piston.for_wave(0.04, 1.0, D, G)
+    with pytest.raises(ValueError, match="filter_order"):
+        AbsorbingPiston(piston, D, G, gauge_points=[0.1], filter_order=order)

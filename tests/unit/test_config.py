@@ -179,8 +179,15 @@ def test_a_wave_within_both_limits_does_not_warn(load_case):
     ({"probes": [{"name": "p", "x": 8.0, "y": 0.1}]}, "still_water",
      r"probes\[0\] \(p\) at \(8.0, 0.1\): outside the tank; must have 0 <= x <= 7.0"),
     ({"numerics": {"relaxation_time": -1.0}}, "still_water", r"numerics.relaxation_time = -1.0: must be >= 0"),
-    ({"wavemaker": {"absorption": {"filter_time": -0.01}}}, "wave_tank",
-     r"wavemaker.absorption.filter_time = -0.01: must be >= 0"),
+    ({"wavemaker": {"absorption": {"filter_cutoff": 1.0}}}, "wave_tank",
+     r"wavemaker.absorption.filter_cutoff = 1.0: must be >= 1.5"),
+    ({"wavemaker": {"absorption": {"filter_order": 1}}}, "wave_tank",
+     r"wavemaker.absorption.filter_order = 1: its lag compensation would use the raw gauge's rate"),
+    ({"wavemaker": {"absorption": {"filter_order": 0}}}, "wave_tank",
+     r"wavemaker.absorption.filter_order = 0: the near-field gain \(near_field: true\) acts through"),
+    ({"wavemaker": {"absorption": {"gauge_offset": 0.05, "gauge_width": 0.2}}}, "wave_tank",
+     r"wavemaker.absorption.gauge_width = 0.2: the gauge would reach behind the paddle face; must be <= 2 "
+     r"gauge_offset = 0.1"),
     ({"numerics": {"relaxation_time": 1.0}}, "dam_break",
      r"numerics.relaxation_time = 1.0: the water \(x 0 to 1 m\) does not reach from wall to wall"),
     # a span or depth that is not a whole number of dx (a 6.47 m tank at dx = 0.02 put fluid

@@ -51,7 +51,26 @@ rule benchmark_stress:
         "../scripts/benchmark_stress.py"
 
 
+rule benchmark_absorption:
+    """The absorbing paddle's reflection at T = 1 s and 2 s, at the profile's dx."""
+    output:
+        csv="results/{profile}/benchmark/absorption.csv",
+        md="results/{profile}/benchmark/absorption.md",
+    params:
+        solver=SOLVER_HASH,
+        periods=[1.0, 2.0],
+        dx=lambda w: config["profiles"][w.profile].get("numerics", {}).get("dx", 0.02),
+    log:
+        "results/{profile}/logs/benchmark_absorption.log",
+    benchmark:
+        "results/{profile}/benchmarks/benchmark_absorption.tsv"
+    threads: RUN_THREADS
+    script:
+        "../scripts/benchmark_absorption.py"
+
+
 rule benchmark:
     input:
+        f"results/{PROFILE}/benchmark/absorption.csv",
         f"results/{PROFILE}/benchmark/stress.csv",
         f"results/{PROFILE}/benchmark/accuracy.csv",

@@ -13,7 +13,7 @@ def solver_hash():
     h = hashlib.sha256()
     root = Path(workflow.basedir) / "src" / "sphtank"
     for p in sorted(root.rglob("*.py")) + sorted(root.rglob("*.yaml")):
-        if "study" in p.parts or "analysis" in p.parts or p.name in ("bench.py", "cli.py", "stress.py", "accuracy.py"):
+        if "study" in p.parts or "analysis" in p.parts or p.name in ("bench.py", "cli.py", "stress.py", "accuracy.py", "absorption.py"):
             continue  # tables, figures, the benchmark and the command line do not change a run
         h.update(p.read_bytes())
     return h.hexdigest()[:16]

@@ -2,6 +2,11 @@
 # STUDY_CASES), analysed one by one, gathered into one dataset per study, then Tables 4-6,
 # the length and density tables, conclusions.md and Figs. 10-17.
 
+# the validation cases' analysis.nc holds the noise spectra of their raw signals over the
+# windows of their tables
+VALIDATION_WINDOWS = {"fixed_box": config["fixed_box"]["window"], "peng2013": config["case2"]["window"]}
+
+
 rule analyse_case:
     input:
         run="results/{profile}/cases/{case}/run.nc",
@@ -10,6 +15,7 @@ rule analyse_case:
         "results/{profile}/cases/{case}/analysis.nc",
     params:
         fixed_theory=lambda w: w.case in STUDY_CASES and STUDY_CASES[w.case].structure == "fixed",
+        window=lambda w: None if w.case in STUDY_CASES else VALIDATION_WINDOWS[w.case],
     log:
         "results/{profile}/logs/analyse_case/{case}.log",
     script:
@@ -105,6 +111,7 @@ rule analyse_replica:
         "results/{profile}/spread/{case}/{replica}/analysis.nc",
     params:
         fixed_theory=lambda w: STUDY_CASES[w.case].structure == "fixed",
+        window=None,
     wildcard_constraints:
         case="[^/]+",
         replica="[^/]+",

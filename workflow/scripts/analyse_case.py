@@ -1,17 +1,24 @@
-"""analyse_case: one study case's run -> analysis.nc (sphtank.analysis.study.analyse_case)."""
+"""analyse_case: one case's run -> analysis.nc: a study case's numbers (sphtank.analysis.study)
+and, for every case, the noise spectra of its raw signals (sphtank.analysis.noise)."""
 import logging
 
 import xarray as xr
 
 from sphtank import config
+from sphtank.analysis import noise
 from sphtank.analysis.study import analyse_case, fixed_theory
 from sphtank.output import write_netcdf
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
 scene = config.load(snakemake.input.case)
 with xr.open_dataset(snakemake.input.run) as run:
-    ds = analyse_case(run.load(), scene)
-if snakemake.params.fixed_theory:
-    ds.attrs["theory_K_R"], ds.attrs["theory_K_T"] = fixed_theory(scene)
+    run = run.load()
+if snakemake.params.window is None:  # a study case: its own steady window
+    ds = analyse_case(run, scene)
+    if snakemake.params.fixed_theory:
+        ds.attrs["theory_K_R"], ds.attrs["theory_K_T"] = fixed_theory(scene)
+    logging.info({k: float(ds[k]) for k in ("incident_height", "reflected_height", "transmitted_height_1", "ct1")})
+else:
+    window = (snakemake.params.window[0], min(snakemake.params.window[1], float(run.time[-1])))
+    ds = noise.analyse(run, scene.wavemaker.wave_period, scene.water.depth, window)
 write_netcdf(ds, snakemake.output[0])
-logging.info({k: float(ds[k]) for k in ("incident_height", "reflected_height", "transmitted_height_1", "ct1")})

@@ -16,6 +16,7 @@ import numpy as np
 import xarray as xr
 
 from ..theory import linear_waves
+from . import noise
 from .harmonics import harmonic, wave_fraction
 from .reflection import energy_fluxes, goda_suzuki, mansard_funke
 
@@ -209,7 +210,7 @@ def analyse_case(run, scene, wave_height=None, window=None):
     ds["spacing_warning"] = xr.DataArray(two.warning, attrs={"long_name": "two-point spacing warning (W1-W2)"})
     ds["spacing_warning_3g"] = xr.DataArray(three.warning, attrs={"long_name": "three-gauge layout warning"})
     ds.attrs.update(_case_attrs(run, scene, H))
-    return ds
+    return ds.merge(noise.spectra(run, T, depth, window), combine_attrs="override")
 
 
 def _case_attrs(run, scene, H):
@@ -307,7 +308,8 @@ def collect_study(study, members, dims=None, profile="?"):
     time = np.round(np.arange(0.0, t_end + 0.5 * dt, dt), 9)
     pieces = []
     for coords, ana, run in members:
-        ds = ana.copy()
+        # the spectra stay in each case's analysis.nc: their frequencies differ between cases
+        ds = ana.drop_dims([d for d in ("frequency", "mode") if d in ana.dims])
         ds["case"] = xr.DataArray(str(ana.attrs.get("case", run.attrs.get("case", "?"))))
         kr, kt = ana.attrs.get("theory_K_R", np.nan), ana.attrs.get("theory_K_T", np.nan)
         ds["theory_reflection_coefficient"] = xr.DataArray(

@@ -66,11 +66,14 @@ def surface_elevation(gx, x, y, rho, mass, p, kind, cell_start, k, span, y_top, 
     step = 0.25 * k.h
     for m in range(gx.shape[0]):
         xg = gx[m]
-        # top of the fluid in this column
+        # top of the fluid in this column: the cell columns within span of the gauge hold
+        # every particle within 2h of it (each has moved less than the skin since the sort)
+        cix, _ = cell_xy(xg, k.y0, k.x0, k.y0, k.inv_s, k.ncx, k.ncy)
         ymax = -1e30
-        for j in range(x.shape[0]):
-            if kind[j] == FLUID and abs(x[j] - xg) < 2.0 * k.h and y[j] > ymax:
-                ymax = y[j]
+        for ix in range(max(cix - span, 0), min(cix + span, k.ncx - 1) + 1):
+            for j in range(cell_start[ix * k.ncy], cell_start[(ix + 1) * k.ncy]):
+                if kind[j] == FLUID and abs(x[j] - xg) < 2.0 * k.h and y[j] > ymax:
+                    ymax = y[j]
         out_y[m] = np.nan
         if ymax < -1e29:
             continue

@@ -148,14 +148,17 @@ properties:
       absorption:
         type: object
         additionalProperties: false
-        description: active wave absorption of the piston after the ramp (method.md 8.7-8.11)
+        description: active wave absorption of the piston after the ramp (method.md 8.7-8.11, 8.13-8.16)
         properties:
           enabled: {type: boolean, default: true}
-          gauge_offset: {type: number, exclusiveMinimum: 0, description: "distance of the absorption gauge from the paddle's rest face, m (default 5 dx)"}
+          gauge_offset: {type: number, exclusiveMinimum: 0, description: "distance of the absorption gauge's centre from the paddle's rest face, m (default 5 dx)"}
+          gauge_width: {type: number, minimum: 0, description: "the gauge is the mean surface elevation over this width around its centre, m (default h; 0: one point)"}
           gain: {enum: [frequency, shallow], default: frequency, description: "omega/m1(kd) (exact for the paddle's frequency) or sqrt(g/d) (8.8)"}
           drift_periods: {type: number, exclusiveMinimum: 0, default: 4.0, description: "drift correction time constant, periods"}
           limit_acceleration: {type: number, exclusiveMinimum: 0, default: 2.0, description: "limit on the correction's acceleration, times the theoretical maximum (8.11)"}
-          filter_time: {type: number, minimum: 0, maximum: 10, description: "time constant of a first-order low-pass filter on eta_R before the gain, s (off unless given; not in method.md: it keeps the gauge's particle-scale jitter out of the paddle)"}
+          near_field: {type: boolean, default: true, description: "take the paddle's evanescent near field and the gauge's distance from the face into the target and the gain (8.13, 8.16); false: the plain (8.7-8.8), which reflects about 20-30 % at T = 1 s, d = 0.6 m"}
+          filter_order: {type: integer, minimum: 0, maximum: 8, default: 4, description: "first-order low-pass stages on eta_R before the gain (8.14), their lag compensated at the wave's frequency; 0: none (only with near_field false), 1 is refused (its rate is the raw gauge)"}
+          filter_cutoff: {type: number, minimum: 1.5, maximum: 50, default: 4.0, description: "corner frequency of each stage, times the wave frequency (8.14): below the column's acoustic mode c0/(4 d), above the wave's harmonics"}
   damping:
     type: object
     additionalProperties: false

@@ -210,6 +210,51 @@ def flap_stroke(H, T, d, hinge_height=0.0, g=G):
     return _out(np.asarray(H, dtype=float) / np.asarray(flap_height_to_stroke(k * d, ratio)))
 
 
+def piston_near_field(x, T, d, n_modes=200, g=G):
+    """Elevation of a piston's evanescent modes at distance x (m) from its face, relative
+    to its progressive wave: the complex E(x) of method.md (8.13).
+
+    With the paddle velocity U = Re[U e^{i w t}] uniform over the depth, linear theory
+    gives the elevation in front of the paddle as
+
+        eta(x) = Re[(m1 / w) U (e^{-i k x} + E(x)) e^{i w t}],
+        E(x) = i sum_n q_n e^{-k_n x} / q_0,
+        q_0 = (2/k) sinh 2kd / (2kd + sinh 2kd),
+        q_n = (2/k_n) sin 2k_nd / (2k_nd + sin 2k_nd),
+
+    k from (8.1) and k_n the evanescent roots of w^2 = -g k_n tan(k_n d) (10.1); q_n is
+    the projection of the uniform velocity on the mode cos k_n(z + d) times its value at
+    the surface.  E is imaginary: the evanescent elevation is in phase with the paddle's
+    displacement, and E(0) is about -0.35 i at T = 1 s, d = 0.6 m (kd = 2.45), -0.04 i at
+    T = 2 s.  x may be an array; the sum converges for any x >= 0 (slowly at x = 0).
+    """
+    from .mei_black import dispersion_roots
+
+    d = float(_positive("d", d))
+    omega = 2.0 * np.pi / float(_positive("T", T))
+    kap = dispersion_roots(omega, d, n_modes, g=g)
+    k, kn = float(-kap[0].imag), kap[1:].real
+    s2 = np.exp(-2.0 * k * d)
+    q0 = (2.0 / k) / (1.0 + 2.0 * k * d * 2.0 * s2 / (1.0 - s2 * s2))  # sinh 2kd / (2kd + sinh 2kd), overflow-free
+    qn = (2.0 / kn) * np.sin(2.0 * kn * d) / (2.0 * kn * d + np.sin(2.0 * kn * d))
+    x = np.asarray(x, dtype=float)
+    if np.any(x < 0):
+        raise ValueError(f"x must be >= 0, the distance from the paddle (got {x!r})")
+    out = 1j * np.sum(qn * np.exp(-np.multiply.outer(x, kn)), axis=-1) / q0
+    return complex(out) if x.ndim == 0 else out
+
+
+def stokes2_amplitude(H, T, d, g=G):
+    """Amplitude (m) of the bound second harmonic of a Stokes wave of height H (m):
+    (pi H^2 / (8 L)) cosh kd (2 + cosh 2kd) / sinh^3 kd, as in stokes2_elevation."""
+    d = _positive("d", d)
+    k = np.asarray(wavenumber(T, d, g))
+    kd = k * d
+    with np.errstate(over="ignore"):
+        inv_sinh2 = 1.0 / np.sinh(kd) ** 2
+    return _out(k * np.asarray(H, dtype=float) ** 2 / 16.0 * (2.0 + 3.0 * inv_sinh2) / np.tanh(kd))
+
+
 # ----------------------------------------------------------------------------------
 # Madsen (1971) second-order piston generation
 # ----------------------------------------------------------------------------------

@@ -1,0 +1,176 @@
+"""Noise in a run's raw signals: what is not the wave.
+
+A regular-wave run's line tensions, probe pressures and paddle motion should be the
+wave's harmonics plus little else.  Weakly compressible SPH adds acoustic ringing: the
+water column's vertical modes f_n = (2n - 1) c0 / (4 d) (10.1 Hz for the first at
+c0 = 10 sqrt(g d), d = 0.6 m; method.md 8.14), particle noise, and a moored body's
+vibration on its stiff lines.  The measures here judge raw signals, never only a
+harmonic fit that hides the noise:
+
+- noise_ratio: the rms of the signal minus its mean and harmonics 1-3, over the first
+  harmonic's amplitude (the probe noise ratio of the numerics issue);
+- high_share: the share of the variance (mean removed) above a multiple of the wave
+  frequency;
+- spectra: the amplitude spectra of a run's tensions, probe pressures and paddle
+  velocity over a window, with the acoustic frequencies as a coordinate.
+
+Units: t in s, signals in their own unit (N/m, Pa, m/s), frequencies in Hz.
+"""
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from .harmonics import harmonic
+
+__all__ = ["acoustic_frequencies", "noise_ratio", "high_share", "spectra"]
+
+
+def acoustic_frequencies(c0, depth, n_modes=3):
+    """The water column's vertical acoustic modes f_n = (2n - 1) c0 / (4 d), n = 1..n_modes
+    (Hz): a rigid bed and a free surface, the quarter-wave resonator of a weakly
+    compressible column."""
+    n = np.arange(1, n_modes + 1)
+    return (2 * n - 1) * float(c0) / (4.0 * float(depth))
+
+
+def _finite(t, x, window):
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float)
+    sel = (t >= window[0] - 1e-9) & (t <= window[1] + 1e-9) & np.isfinite(x)
+    return t[sel], x[sel]
+
+
+def noise_ratio(t, x, period, window, n_harmonics=3):
+    """rms(x - mean - harmonics 1..n_harmonics) / first-harmonic amplitude over the window's
+    whole periods (harmonics.harmonic's trimming): 0 for a clean periodic signal.  NaN for
+    a signal without a first harmonic (dry probe, constant series)."""
+    fit = harmonic(t, x, period, window=window, n_harmonics=n_harmonics)
+    a1 = float(fit.amplitude[0])
+    return fit.residual_rms / a1 if a1 > 0.0 else float("nan")
+
+
+def high_share(t, x, period, window, above=3.0):
+    """The share of the variance of x (mean removed) above `above` times the wave
+    frequency 1 / period, from the periodogram of the window's uniformly spaced samples
+    over its whole periods.
+    Samples are taken as they were written (a point sample at each output time): noise
+    above the Nyquist frequency folds into the band and counts as noise."""
+    ts, xs = _finite(t, x, window)
+    if ts.size < 4:
+        return float("nan")
+    dt = float(np.median(np.diff(ts)))
+    # whole periods only, so that the wave's harmonics fall on bins and leak nothing
+    n = int(round(np.floor((ts[-1] + dt - ts[0]) / period + 1e-9) * period / dt))
+    if n < 4:
+        return float("nan")
+    xs = xs[:n] - xs[:n].mean()
+    power = np.abs(np.fft.rfft(xs)) ** 2
+    f = np.fft.rfftfreq(xs.size, dt)
+    total = power[1:].sum()
+    # strictly above: the bin of the harmonic `above` itself is the wave's (half a bin of margin)
+    band = f > above / period + 0.5 / (xs.size * dt)
+    return float(power[band].sum() / total) if total > 0.0 else float("nan")
+
+
+def _amplitude(t, x, window, n_freq):
+    """One-sided amplitude spectrum (a sinusoid on a bin gives its amplitude) of the
+    window's samples, mean removed; NaN where the window holds non-finite samples."""
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float)
+    sel = (t >= window[0] - 1e-9) & (t < window[1] - 1e-9)
+    xs = x[sel]
+    if xs.size != 2 * (n_freq - 1) or not np.all(np.isfinite(xs)):
+        return np.full(n_freq, np.nan)
+    spec = 2.0 * np.abs(np.fft.rfft(xs - xs.mean())) / xs.size
+    spec[-1] /= 2.0
+    return spec
+
+
+def spectra(run: xr.Dataset, period: float, depth: float, window, c0=None) -> xr.Dataset:
+    """Amplitude spectra and noise measures of a run's raw signals over a window (s).
+
+    The window is trimmed to a whole number of periods with an even number of samples, so
+    that the wave's harmonics fall on bins.  Variables (those the run has):
+    tension_spectrum (line, frequency), pressure_spectrum (probe, frequency),
+    paddle_velocity_spectrum (frequency); per series the noise measures tension_noise_rms,
+    tension_high_share (line), pressure_noise_ratio,
+    pressure_high_share (probe), paddle_velocity_high_share; and the coordinate
+    acoustic_frequency (mode) from c0 (the run's c0_m_s attribute when not given)."""
+    t = run.time.values
+    dt = float(np.median(np.diff(t)))
+    n_periods = int(np.floor((min(window[1], t[-1] + dt) - window[0]) / period + 1e-9))
+    if n_periods < 1:
+        raise ValueError(f"window {window!r}: holds less than one period of {period:g} s of the record")
+    n = int(round(n_periods * period / dt)) // 2 * 2
+    win = (float(window[0]), float(window[0]) + n * dt)
+    n_freq = n // 2 + 1
+    freq = np.arange(n_freq) / (n * dt)
+    c0 = float(run.attrs["c0_m_s"]) if c0 is None else float(c0)
+    out = xr.Dataset(coords={
+        "frequency": ("frequency", freq, {"units": "Hz", "long_name": "frequency"}),
+        "acoustic_frequency": ("mode", acoustic_frequencies(c0, depth),
+                               {"units": "Hz", "long_name": "vertical acoustic modes of the water column, "
+                                "(2n - 1) c0 / (4 d)"}),
+    })
+    out.attrs.update(spectrum_window_start_s=win[0], spectrum_window_end_s=win[1], wave_period_s=float(period))
+    if "line_tension" in run and run.sizes.get("line", 0):
+        lines = [str(v) for v in run.line.values]
+        series = [run.line_tension.sel(line=ln).values for ln in lines]
+        out = out.assign_coords(line=lines)
+        out["tension_spectrum"] = (("line", "frequency"), np.array([_amplitude(t, x, win, n_freq) for x in series]),
+                                   {"units": "N m-1", "long_name": "amplitude spectrum of the line tension"})
+        out["tension_noise_rms"] = ("line", [_residual_rms(t, x, period, win) for x in series],
+                                    {"units": "N m-1", "long_name": "rms of the tension minus its mean and "
+                                     "harmonics 1-3"})
+        out["tension_high_share"] = ("line", [high_share(t, x, period, win) for x in series],
+                                     {"units": "1", "long_name": "share of the tension variance above 3 wave "
+                                      "frequencies"})
+    if run.sizes.get("probe", 0):
+        probes = [str(v) for v in run.probe.values]
+        series = [run.pressure.sel(probe=pn).values for pn in probes]
+        out = out.assign_coords(probe=probes)
+        out["pressure_spectrum"] = (("probe", "frequency"), np.array([_amplitude(t, x, win, n_freq) for x in series]),
+                                    {"units": "Pa", "long_name": "amplitude spectrum of the probe pressure"})
+        out["pressure_noise_ratio"] = ("probe", [_safe_noise_ratio(t, x, period, win) for x in series],
+                                       {"units": "1", "long_name": "rms of the pressure minus harmonics 0-3, over "
+                                        "the first-harmonic amplitude"})
+        out["pressure_high_share"] = ("probe", [high_share(t, x, period, win) for x in series],
+                                      {"units": "1", "long_name": "share of the pressure variance above 3 wave "
+                                       "frequencies"})
+    if "paddle_velocity" in run:
+        u = run.paddle_velocity.values
+        out["paddle_velocity_spectrum"] = ("frequency", _amplitude(t, u, win, n_freq),
+                                           {"units": str(run.paddle_velocity.attrs.get("units", "m s-1")),
+                                            "long_name": "amplitude spectrum of the paddle velocity"})
+        out["paddle_velocity_high_share"] = ((), high_share(t, u, period, win),
+                                             {"units": "1", "long_name": "share of the paddle velocity variance "
+                                              "above 3 wave frequencies"})
+    return out
+
+
+def _residual_rms(t, x, period, window):
+    try:
+        return harmonic(t, x, period, window=window, n_harmonics=3).residual_rms
+    except ValueError:
+        return float("nan")
+
+
+def _safe_noise_ratio(t, x, period, window):
+    try:
+        return noise_ratio(t, x, period, window)
+    except ValueError:
+        return float("nan")
+
+
+def analyse(run: xr.Dataset, period: float, depth: float, window) -> xr.Dataset:
+    """A run's noise analysis (spectra) with the run's provenance and the analysis' commit
+    as attributes: the analysis.nc of a case that is not a study case."""
+    from ..output import git_commit, run_provenance
+
+    out = spectra(run, period, depth, window)
+    out.attrs.update({k: run.attrs[k] for k in ("case", "dx_m") if k in run.attrs})
+    out.attrs.update(run_provenance(run.attrs))
+    commit, dirty = git_commit()
+    out.attrs["analysis_git_commit"] = commit + (" (dirty)" if dirty else "")
+    return out
