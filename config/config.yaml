@@ -48,6 +48,8 @@ calibration:
   skip_profiles: [smoke]    # smoke: Biesel's stroke, no calibration runs (a plumbing test)
   first_guess_from: quick   # start from the quick profile's stroke where it exists (fewer runs;
                             # the result is still converged at the profile's own dx)
+  wavemaker:                # the paddle of the structure cases, which absorb: calibrated as they run
+    absorption: {enabled: true}
 
 # structure cases whose paddle stroke comes from a calibration: case -> wave above
 calibrated_cases:

@@ -26,7 +26,7 @@ from .theory import linear_waves
 
 DEPTH, PADDLE_X, G = 0.6, 0.2, 9.81
 # per period: (ramp periods, train periods); a longer wave gets a shorter ramp so that its tank stays short
-TRAINS = {1.0: (2, 8), 2.0: (1, 5)}
+TRAINS = {1.0: (2, 16), 2.0: (1, 10)}
 
 
 def train_timing(period, dx, depth=DEPTH):
@@ -46,7 +46,7 @@ def train_timing(period, dx, depth=DEPTH):
                        t_ramp=ramp * period, t_stop=periods * period, t_gone=(periods + ramp) * period)
 
 
-def train_scene(period, dx, wave_height=0.04, absorption=None, name=None, depth=DEPTH):
+def train_scene(period, dx, wave_height=0.04, absorption=None, name=None, depth=DEPTH, second_order=True):
     """The scene of the check (config.Scene) and its timing.  absorption: the
     wavemaker.absorption section (default: enabled, with the schema's defaults)."""
     timing = train_timing(period, dx, depth)
@@ -60,7 +60,7 @@ def train_scene(period, dx, wave_height=0.04, absorption=None, name=None, depth=
         "water": {"depth": depth},
         "numerics": {"dx": dx},
         "wavemaker": {"type": "piston", "x": PADDLE_X, "wave_height": wave_height, "wave_period": period,
-                      "second_order": False, "ramp_periods": ramp, "periods": periods,
+                      "second_order": second_order, "ramp_periods": ramp, "periods": periods,
                       "absorption": {"enabled": True} if absorption is None else dict(absorption)},
         "run": {"duration": duration},
         "output": {"every": 0.01, "snapshot_times": []},
@@ -69,9 +69,10 @@ def train_scene(period, dx, wave_height=0.04, absorption=None, name=None, depth=
     return config.from_dict(doc), timing
 
 
-def measure(period, dx, out_dir=None, wave_height=0.04, absorption=None, threads=None):
+def measure(period, dx, out_dir=None, wave_height=0.04, absorption=None, threads=None, second_order=True):
     """Run the check; a row: the paddle's reflection coefficient and what it rests on."""
-    scene, timing = train_scene(period, dx, wave_height=wave_height, absorption=absorption)
+    scene, timing = train_scene(period, dx, wave_height=wave_height, absorption=absorption,
+                                second_order=second_order)
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(out_dir) if out_dir is not None else Path(tmp)
         if threads is not None:

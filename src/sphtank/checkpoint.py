@@ -22,7 +22,7 @@ MODEL_ARRAYS = ("cell_of", "cell_start", "cell_fluid", "nbr", "nbr_count", "nbr_
                 "pressure", "pr", "cs")
 MODEL_SCALARS = ("time", "steps", "sorts", "evaluations", "_moved", "_last_step_move", "last_dt",
                  "stable_dt", "limits")
-WAVEMAKER_STATE = ("deviation", "correction", "t_step", "last_eta_reflected", "last_signal", "stages")
+WAVEMAKER_STATE = ("deviation", "correction", "t_step", "last_eta_reflected", "last_signal", "stages", "resonator")
 
 
 class Checkpoint:

@@ -305,14 +305,33 @@ def _describe(error, root: str = "<scene>") -> str:
     return f"{key} = {error.instance!r}: {error.message}"
 
 
+def non_finite(doc: Any, root: str = "<scene>") -> list[str]:
+    """One line for every number in doc that is NaN or infinite (YAML .nan, .inf), named by
+    its key: a NaN compares false against every bound, so the schema alone lets it through."""
+    out = []
+
+    def walk(node, path):
+        if isinstance(node, dict):
+            for k, v in node.items():
+                walk(v, path + [str(k)])
+        elif isinstance(node, (list, tuple)):
+            for i, v in enumerate(node):
+                walk(v, path + [i])
+        elif isinstance(node, float) and not math.isfinite(node):
+            out.append(f"{_path(path, root)} = {node!r}: must be a finite number")
+
+    walk(doc, [])
+    return out
+
+
 def schema_errors(doc: Any, sch: dict, root: str = "<scene>") -> list[str]:
-    """Every violation of the JSON schema sch by doc, one line each (key = value: what would
-    be valid), in key order; root names the document itself.  The workflow checks
-    config.yaml with it, so a bad value there is named by its key."""
+    """Every non-finite number and every violation of the JSON schema sch by doc, one line
+    each (key = value: what would be valid), in key order; root names the document itself.
+    The workflow checks config.yaml with it, so a bad value there is named by its key."""
     import jsonschema
 
     errors = jsonschema.Draft202012Validator(sch).iter_errors(doc)
-    return [_describe(e, root) for e in sorted(errors, key=lambda e: list(map(str, e.absolute_path)))]
+    return non_finite(doc, root) + [_describe(e, root) for e in sorted(errors, key=lambda e: list(map(str, e.absolute_path)))]
 
 
 def _fill_defaults(node: Any, sch: dict) -> Any:
@@ -333,9 +352,10 @@ def validate(doc: dict) -> dict:
     if not isinstance(doc, dict):
         raise SceneError(f"<scene> = {doc!r}: a scene must be a mapping of keys")
     sch, validator = _schema_and_validator()
-    errors = sorted(validator.iter_errors(doc), key=lambda e: list(map(str, e.absolute_path)))
+    errors = non_finite(doc) + [_describe(e) for e in sorted(validator.iter_errors(doc),
+                                                             key=lambda e: list(map(str, e.absolute_path)))]
     if errors:
-        raise SceneError("invalid scene:\n  " + "\n  ".join(_describe(e) for e in errors))
+        raise SceneError("invalid scene:\n  " + "\n  ".join(errors))
     doc = _fill_defaults(copy.deepcopy(doc), sch)
     doc["water"].setdefault("x_max", doc["tank"]["length"])
     if "absorption" in doc.get("wavemaker", {}):
@@ -419,12 +439,6 @@ def _check_geometry(doc: dict) -> dict:
             if wm.get("type", "piston") != "piston" or "motion_file" in wm:
                 problems.append("wavemaker.absorption: only for a piston driven by theory "
                                 "(wavemaker.type = piston, no motion_file)")
-            if ab.get("filter_order") == 1:
-                problems.append("wavemaker.absorption.filter_order = 1: its lag compensation would use the raw "
-                                "gauge's rate; must be 0 or 2-8")
-            elif ab.get("filter_order") == 0 and ab.get("near_field"):
-                problems.append("wavemaker.absorption.filter_order = 0: the near-field gain (near_field: true) "
-                                "acts through the filter's rate; set filter_order >= 2 or near_field: false")
             if ab.get("gauge_offset", 0.0) - 0.5 * ab.get("gauge_width", 0.0) < 0.0:
                 problems.append(f"wavemaker.absorption.gauge_width = {ab.get('gauge_width')!r}: the gauge would "
                                 f"reach behind the paddle face; must be <= 2 gauge_offset = "

@@ -167,8 +167,8 @@ def make(wm, depth, g, h=None):
     if ab is None or not ab.get("enabled", False):
         return piston
     return AbsorbingPiston(piston, depth, g, gauge_points=gauge_points(ab["gauge_offset"], ab["gauge_width"], h),
-                           gain=ab["gain"], drift_periods=ab["drift_periods"],
-                           limit_acceleration=ab["limit_acceleration"], near_field=ab["near_field"],
+                           controller=ab["controller"], gain=ab["gain"], drift_periods=ab["drift_periods"],
+                           limit_acceleration=ab["limit_acceleration"], bandwidth=ab["bandwidth"],
                            filter_order=ab["filter_order"], filter_cutoff=ab["filter_cutoff"],
                            second_order=wm.second_order)
 
@@ -184,80 +184,106 @@ def gauge_points(offset, width, h):
 
 
 class AbsorbingPiston:
-    """A piston with active wave absorption (method.md 8.7-8.11 and 8.13-8.16), switched on
-    after the ramp.
+    """A piston with active wave absorption (docs/method.md 8.7-8.11, 8.13-8.17), switched
+    on after the ramp.
 
     The paddle follows the target motion plus a deviation D(t):
         X(t) = X_T(t) + D,   U(t) = U_T(t) + u_c + u_d,   dD/dt = u_c + u_d,
     with the drift correction u_d = -D / (C_T T), which pulls the paddle back to its target
-    motion over C_T periods, and the absorbing velocity u_c = -G e_c(t) (8.8): G = omega /
-    m1(kd), exact for a regular wave of the paddle's frequency (or sqrt(g/d), the
-    shallow-water gain), and e_c the reflected elevation eta_R = eta_M - eta_T at the gauge
-    (8.7), filtered and carried to the paddle face (8.14-8.16):
+    motion over C_T periods, and the absorbing velocity u_c = -G e_c(t) (8.8), G = omega /
+    m1(kd) (or sqrt(g/d), the shallow-water gain, for the plain controller).
 
-    - eta_M is the mean surface elevation over the gauge's points (gauge_points), so that
-      no single particle's jitter reaches the paddle; eta_T is the target wave there, first
-      order with the paddle's evanescent near field (8.13) and, for a second-order paddle,
-      the Stokes bound harmonic, all times the ramp;
-    - eta_R passes `filter_order` N first-order low-pass stages of time constant tau =
-      1 / (filter_cutoff omega): nothing of the water column's acoustic modes (c0 / 4d, 10 Hz
-      at c0 = 10 sqrt(g d)) or of particle noise reaches the paddle;
-    - e_c = alpha e_N + beta (de_N/dt) / omega, with alpha + i beta chosen so that at the
-      wave's frequency e_c is the reflected wave at the paddle face: the filter's lag and
-      loss, the gauge's distance from the face, the correction's own near field and the
-      drift correction's lead are all undone there (8.16).  The derivative is the last
-      stage's exact rate (e_{N-1} - e_N) / tau, no finite difference of noisy samples.
+    `controller: resonant` (the default): e_c is the reflected elevation eta_R = eta_M -
+    eta_T (8.7) passed through `filter_order` first-order low-pass stages at
+    `filter_cutoff` wave frequencies and a resonator tuned to the wave's frequency with
+    damping ratio `bandwidth` (8.14), whose two states combine so that at that frequency
+    the whole correction, drift included, is u_c + u_d = -G eta_in(0, t): the incoming
+    wave at the face, whatever the gauge's distance, the correction's own near field and
+    the filters' lag (8.16).  eta_M is the mean surface over the gauge's points; eta_T the
+    target wave there with the paddle's evanescent near field (8.13), the ramp's rate, a
+    group delay and, for a second-order paddle, the Stokes bound harmonic.  Away from the
+    wave's frequency the resonator lets the correction fade, so that the paddle reflects
+    every other frequency about as a fixed one would, and never amplifies one by more
+    than a few per cent (8.17): the water column's acoustic modes (c0 / 4d) and particle
+    noise reach the paddle at a few per cent of the gain.
 
-    With near_field false and filter_order 0 this is the plain form of method.md (8.8) as
-    DualSPHysics writes it.  The change of u_c + u_d per step is limited to
-    `limit_acceleration` times the largest theoretical paddle acceleration (8.11).
+    `controller: plain`: e_c = eta_R unfiltered and eta_T progressive only, (8.7-8.8) as
+    DualSPHysics writes it.
+
+    The change of u_c + u_d per step is limited to `limit_acceleration` times the largest
+    theoretical paddle acceleration (8.11).
     """
 
-    def __init__(self, piston: Piston, depth, g, gauge_points, gain="frequency", drift_periods=4.0,
-                 limit_acceleration=2.0, near_field=True, filter_order=4, filter_cutoff=4.0,
-                 second_order=False):
+    def __init__(self, piston: Piston, depth, g, gauge_points, controller="resonant", gain="frequency",
+                 drift_periods=4.0, limit_acceleration=2.0, bandwidth=0.3, filter_order=1,
+                 filter_cutoff=12.0, second_order=False):
         self.piston = piston
         omega = piston.omega
         period = 2.0 * math.pi / omega
+        self.depth, self.g = float(depth), float(g)
         k = linear_waves.wavenumber(period, depth, g)
         self.k = float(k)
         m1 = float(linear_waves.piston_height_to_stroke(k * depth))
-        self.gain = omega / m1 if gain == "frequency" else math.sqrt(g / depth)
+        self.resonant = controller == "resonant"
+        self.gain = omega / m1 if (gain == "frequency" or self.resonant) else math.sqrt(g / depth)
         self.amplitude = 0.5 * m1 * piston.stroke  # first-order wave amplitude of the stroke used, m
         xs = np.atleast_1d(np.asarray(gauge_points, dtype=float))
         self.gauge_points = xs
         self.gauge_offset = float(xs.mean())
-        near = (np.asarray(linear_waves.piston_near_field(xs, period, depth, g=g)) if near_field
+        near = (np.asarray(linear_waves.piston_near_field(xs, period, depth, g=g)) if self.resonant
                 else np.zeros(xs.shape, dtype=complex))
         # target at the gauge: first order (progressive, near field) and the bound second harmonic;
         # the progressive part's envelope arrives a group delay after the paddle's
         self._target_wave = self.amplitude * complex(np.mean(np.exp(-1j * k * xs)))
         self._target_near = self.amplitude * complex(np.mean(near))
-        a2 = float(linear_waves.stokes2_amplitude(2.0 * self.amplitude, period, depth, g)) if second_order else 0.0
+        a2 = (float(linear_waves.stokes2_amplitude(2.0 * self.amplitude, period, depth, g))
+              if second_order and self.resonant else 0.0)
         self._target2 = a2 * complex(np.mean(np.exp(-2j * k * xs)))
-        self.group_delay = float(xs.mean() / linear_waves.group_speed(period, depth, g))
+        self.group_delay = float(xs.mean() / linear_waves.group_speed(period, depth, g)) if self.resonant else 0.0
         self.drift_time = drift_periods * period
         self.max_dudt = limit_acceleration * 0.5 * piston.stroke * omega**2
-        self.filter_order = int(filter_order)
-        self.filter_time = 1.0 / (filter_cutoff * omega) if self.filter_order > 0 else 0.0
-        if self.filter_order == 1 or (near_field and self.filter_order == 0):
-            raise ValueError("wavemaker.absorption: filter_order must be 0 (with near_field false) or >= 2")
-        # the complex factor e_c / eta_R that makes u_c = -G eta_R(face) at omega (8.16)
-        wanted = 1.0 / complex(np.mean(np.exp(1j * k * xs) - near)) if near_field else 1.0
-        if self.filter_order > 0:
-            lag = (1.0 + 1j * omega * self.filter_time) ** (-self.filter_order)
-            drift = 1j * omega * self.drift_time / (1.0 + 1j * omega * self.drift_time)
-            c = wanted / (lag * drift)
-        else:
-            c = 1.0
+        self.zeta = float(bandwidth)
+        self.filter_order = int(filter_order) if self.resonant else 0
+        self.filter_time = 1.0 / (filter_cutoff * omega)
+        # the resonator's output a (2 zeta / w) y' - b 2 zeta y is (a + i b) x at w (8.16)
+        c = self._wanted() / (self._lowpass(omega) * self._drift(omega)) if self.resonant else 1.0
         self.alpha, self.beta = float(c.real), float(c.imag)
-        self.stages = np.zeros(max(self.filter_order, 1))  # e_1 .. e_N, m
+        self.stages = np.zeros(max(self.filter_order, 1))  # the low-pass stages, m
+        self.resonator = np.zeros(2)  # y (m) and its rate y' (m/s)
         self.deviation = 0.0  # D, m
         self.correction = 0.0  # u_c + u_d of the current step, m/s
         self.t_step = 0.0
         self.last_eta_reflected = 0.0  # eta_R at the gauge, unfiltered, m
         self.last_signal = 0.0  # e_c, the elevation the gain acts on, m
 
+    # ------------------------------------------------------------ design (8.16-8.17)
+    def _wanted(self):
+        """Gamma = 1 / mean_j(e^{i k x_j} - E(x_j)): eta_R at the gauge over the incoming
+        wave at the face, in the absorbed state (8.16)."""
+        xs = self.gauge_points
+        period = 2.0 * math.pi / self.piston.omega
+        near = np.asarray(linear_waves.piston_near_field(xs, period, self.depth, g=self.g))
+        return 1.0 / complex(np.mean(np.exp(1j * self.k * xs) - near))
+
+    def _lowpass(self, w):
+        return (1.0 + 1j * w * self.filter_time) ** (-self.filter_order)
+
+    def _drift(self, w):
+        """u_c + u_d over u_c at angular frequency w: the drift correction's high-pass."""
+        return 1j * w * self.drift_time / (1.0 + 1j * w * self.drift_time)
+
+    def response(self, frequency):
+        """The controller's transfer function at `frequency` (Hz, array): the complex
+        (u_c + u_d) / eta_R of a steady sinusoid, m/s per m (e^{i w t} convention)."""
+        w = 2.0 * math.pi * np.asarray(frequency, dtype=float)
+        if not self.resonant:
+            return -self.gain * self._drift(w)
+        w0, z = self.piston.omega, self.zeta
+        resonator = w0 * w0 / (w0 * w0 - w * w + 2j * z * w0 * w)
+        out = self.alpha * (2.0 * z / w0) * (1j * w) * resonator - self.beta * 2.0 * z * resonator
+        return -self.gain * out * self._lowpass(w) * self._drift(w)
+
+    # ------------------------------------------------------------ the step
     def target_elevation(self, t):
         """eta_T at the absorption gauge (m), mean over its points (8.13).  While the ramp
         f(t) changes, the paddle's velocity f U_0 + f' X_0 has the complex amplitude
@@ -274,15 +300,20 @@ class AbsorbingPiston:
         """Set the correction velocity for the step from t, given eta_M at the gauge (m)."""
         if math.isfinite(eta_measured):
             self.last_eta_reflected = eta_measured - self.target_elevation(t)
-        e = self.stages
-        if self.filter_order > 0:
-            a = 1.0 - math.exp(-max(dt_guess, 0.0) / self.filter_time)
+        dt = max(dt_guess, 0.0)
+        if self.resonant:
             feed = self.last_eta_reflected
+            a = 1.0 - math.exp(-dt / self.filter_time)
             for n in range(self.filter_order):
-                e[n] += a * (feed - e[n])
-                feed = e[n]
-            rate = (e[-2] - e[-1]) / self.filter_time
-            self.last_signal = self.alpha * e[-1] + self.beta * rate / self.piston.omega
+                self.stages[n] += a * (feed - self.stages[n])
+                feed = self.stages[n]
+            # the resonator y'' + 2 zeta w y' + w^2 y = w^2 x, semi-implicit Euler (w dt ~ 1e-3)
+            w0, z = self.piston.omega, self.zeta
+            y, dy = self.resonator
+            dy += dt * (w0 * w0 * (feed - y) - 2.0 * z * w0 * dy)
+            y += dt * dy
+            self.resonator[:] = y, dy
+            self.last_signal = self.alpha * (2.0 * z / w0) * dy - self.beta * 2.0 * z * y
         else:
             self.last_signal = self.last_eta_reflected
         uc = -self.gain * self.last_signal if t >= self.piston.ramp_time else 0.0

@@ -48,7 +48,7 @@ def _closed_loop(paddle, incoming, T, t_end=40.0, dt=2e-4):
     return incoming + (m1 / w) * complex(a, -b)  # U_c = a - i b for u = a cos + b sin
 
 
-@pytest.mark.parametrize("T", [1.0, 2.0])
+@pytest.mark.parametrize("T", [0.8, 1.0, 2.0])
 def test_paddle_absorbs_an_incoming_wave_of_its_frequency_to_under_1pct(T):
     paddle = _paddle(T=T)
     out = _closed_loop(paddle, 0.01, T)
@@ -59,7 +59,7 @@ def test_plain_gain_of_8_8_reflects_over_a_fifth_at_T1_with_the_gauge_a_sixth_wa
     # the formula of method.md (8.8) as DualSPHysics writes it: eta_T progressive only, no
     # filter: the gauge's distance (k x_g = 0.41 rad) and the correction's own near field
     # (E = -0.22 i at 0.1 m) leave about 30 % of the incoming wave reflected
-    paddle = _paddle(T=1.0, width=0.0, near_field=False, filter_order=0)
+    paddle = _paddle(T=1.0, width=0.0, controller="plain")
     out = _closed_loop(paddle, 0.01, 1.0, t_end=30.0)
     assert 0.2 < abs(out) / 0.01 < 0.4
 
@@ -129,8 +129,42 @@ def test_filter_state_starts_at_zero_and_the_ramp_keeps_the_correction_off():
     assert paddle.correction == 0.0 and paddle.last_eta_reflected == pytest.approx(0.01)
 
 
-@pytest.mark.parametrize("order", [1])
-def test_a_single_stage_is_refused(order):
-    piston = Piston.for_wave(0.04, 1.0, D, G)
-    with pytest.raises(ValueError, match="filter_order"):
-        AbsorbingPiston(piston, D, G, gauge_points=[0.1], filter_order=order)
+def _reflection(paddle, T, f):
+    """The paddle's reflection coefficient for an incoming wave of frequency f (Hz) by linear
+    theory, from the controller's transfer function (AbsorbingPiston.response)."""
+    w = 2.0 * math.pi * f
+    k = float(linear_waves.wavenumber(1.0 / f, D))
+    m1 = float(linear_waves.piston_height_to_stroke(k * D))
+    xs = paddle.gauge_points
+    near = linear_waves.piston_near_field(xs, 1.0 / f, D)
+    c = -paddle.response(f) * m1 / w  # outgoing wave per unit eta_R
+    return (1.0 - c * np.mean(np.exp(1j * k * xs) - near)) / (1.0 + c * np.mean(np.exp(-1j * k * xs) + near))
+
+
+@pytest.mark.parametrize("T, offset", [(0.8, 0.1), (1.0, 0.05), (1.0, 0.1), (1.0, 0.2), (2.0, 0.1), (2.0, 0.2)])
+def test_paddle_never_amplifies_a_wave_of_another_frequency_by_over_5pct(T, offset):
+    # a paddle that sends out more than comes in makes a closed tank, or a tank with a
+    # reflecting body, ring up at that frequency: |K| <= 1.05 from 0.02 to 12 wave frequencies
+    # (the plain (8.8) reaches 2.8 at 2 f with the gauge 0.2 m out)
+    paddle = _paddle(T=T, offset=offset)
+    K = np.array([abs(_reflection(paddle, T, f / T)) for f in np.geomspace(0.02, 12.0, 60)])
+    assert K.max() < 1.05
+    assert abs(_reflection(paddle, T, 1.0 / T)) < 0.01
+
+
+def test_transfer_function_is_what_the_stepped_controller_does():
+    # response() (used for the design and the passivity test) against the controller stepped
+    # in time with a sinusoidal eta_R: same amplitude and phase of u_c + u_d
+    T, dt = 1.0, 2e-4
+    for f in (0.5, 1.0, 2.0):
+        paddle = _paddle(T=T)
+        ts = np.arange(0.0, 30.0, dt)
+        u = np.empty_like(ts)
+        for n, t in enumerate(ts):
+            paddle.start_step(t, dt, paddle.target_elevation(t) + 1e-3 * math.cos(2 * math.pi * f * t))
+            paddle.end_step(dt)
+            u[n] = paddle.correction
+        late = ts >= 20.0
+        c, s = np.cos(2 * math.pi * f * ts[late]), np.sin(2 * math.pi * f * ts[late])
+        a, b = np.linalg.lstsq(np.c_[c, s], u[late], rcond=None)[0]
+        assert complex(a, -b) / 1e-3 == pytest.approx(complex(paddle.response(f)), rel=0.01)

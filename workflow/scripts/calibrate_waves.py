@@ -16,7 +16,7 @@ logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asc
 wave = snakemake.params.wave
 scene = calibration_scene(config.read_yaml(Path(snakemake.input.base).read_text()), wave["period"],
                           wave["height"], snakemake.params.x_target, snakemake.params.numerics,
-                          name=snakemake.wildcards.wave)
+                          name=snakemake.wildcards.wave, wavemaker=snakemake.params.wavemaker)
 # First guess: the stroke a coarser profile already calibrated for this wave (config
 # calibration.first_guess_from), else Biesel's.  It only saves runs: the loop still
 # converges to within the tolerance at this profile's resolution.

@@ -148,17 +148,18 @@ properties:
       absorption:
         type: object
         additionalProperties: false
-        description: active wave absorption of the piston after the ramp (method.md 8.7-8.11, 8.13-8.16)
+        description: active wave absorption of the piston after the ramp (docs/method.md 8.7-8.17)
         properties:
           enabled: {type: boolean, default: true}
+          controller: {enum: [resonant, plain], default: resonant, description: "resonant: eta_R filtered by a resonator at the wave's frequency and compensated there for the gauge's distance, the paddle's near field and the filters' lag (8.14-8.17); plain: (8.7-8.8) unfiltered, which reflects about a third of an incoming T = 1 s wave"}
           gauge_offset: {type: number, exclusiveMinimum: 0, description: "distance of the absorption gauge's centre from the paddle's rest face, m (default 5 dx)"}
           gauge_width: {type: number, minimum: 0, description: "the gauge is the mean surface elevation over this width around its centre, m (default h; 0: one point)"}
-          gain: {enum: [frequency, shallow], default: frequency, description: "omega/m1(kd) (exact for the paddle's frequency) or sqrt(g/d) (8.8)"}
+          gain: {enum: [frequency, shallow], default: frequency, description: "plain controller: omega/m1(kd) (exact for the paddle's frequency) or sqrt(g/d) (8.8); the resonant one takes omega/m1"}
           drift_periods: {type: number, exclusiveMinimum: 0, default: 4.0, description: "drift correction time constant, periods"}
           limit_acceleration: {type: number, exclusiveMinimum: 0, default: 2.0, description: "limit on the correction's acceleration, times the theoretical maximum (8.11)"}
-          near_field: {type: boolean, default: true, description: "take the paddle's evanescent near field and the gauge's distance from the face into the target and the gain (8.13, 8.16); false: the plain (8.7-8.8), which reflects about 20-30 % at T = 1 s, d = 0.6 m"}
-          filter_order: {type: integer, minimum: 0, maximum: 8, default: 4, description: "first-order low-pass stages on eta_R before the gain (8.14), their lag compensated at the wave's frequency; 0: none (only with near_field false), 1 is refused (its rate is the raw gauge)"}
-          filter_cutoff: {type: number, minimum: 1.5, maximum: 50, default: 4.0, description: "corner frequency of each stage, times the wave frequency (8.14): below the column's acoustic mode c0/(4 d), above the wave's harmonics"}
+          bandwidth: {type: number, minimum: 0.05, maximum: 1.0, default: 0.3, description: "damping ratio of the resonator (8.14): wider answers a changing reflection sooner, narrower leaves other frequencies and the acoustic band further out"}
+          filter_order: {type: integer, minimum: 0, maximum: 4, default: 1, description: "first-order low-pass stages on eta_R before the resonator (8.14)"}
+          filter_cutoff: {type: number, minimum: 2, maximum: 50, default: 12.0, description: "corner frequency of each low-pass stage, times the wave frequency (8.14)"}
   damping:
     type: object
     additionalProperties: false
