@@ -21,9 +21,7 @@ include: "workflow/rules/case2.smk"
 include: "workflow/rules/study.smk"
 include: "workflow/rules/benchmark.smk"
 
-# every scene this profile will write is validated before any job runs (common.smk)
-check_case_scenes([*config["engine_cases"], "fixed_box", "peng2013", *STUDY_CASES])
-check_spread_scenes()
+# (every scene this profile will write is validated before any job runs: common.smk)
 
 
 rule all:

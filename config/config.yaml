@@ -46,8 +46,6 @@ calibration:
   x_target: 2.95     # m: the body's centroid in case 2 (NOTES.md); assumed for the study too
                      # (a wave's own x_target replaces it)
   skip_profiles: [smoke]    # smoke: Biesel's stroke, no calibration runs (a plumbing test)
-  first_guess_from: quick   # start from the quick profile's stroke where it exists (fewer runs;
-                            # the result is still converged at the profile's own dx)
   wavemaker:                # the paddle of the structure cases, which absorb: calibrated as they run
     absorption: {enabled: true}
 

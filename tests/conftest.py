@@ -20,6 +20,21 @@ def csv_blocks(path):
     return [pd.read_csv(io.StringIO(b)) for b in text.split("\n\n") if b.strip()]
 
 
+def assert_figure(path, min_ink=0.02, min_colours=4):
+    """A PNG that holds a drawing: it decodes, at least min_ink of its pixels differ from
+    the background (white) and it uses at least min_colours colours (axes, text and curves,
+    not an empty canvas or a single block)."""
+    import matplotlib.image as mpimg
+    import numpy as np
+
+    img = mpimg.imread(str(path))[..., :3]
+    assert img.ndim == 3 and min(img.shape[:2]) >= 200, f"{path}: {img.shape}"
+    ink = np.mean(np.any(img < 0.95, axis=-1))
+    colours = len(np.unique((img * 15).round().reshape(-1, 3), axis=0))
+    assert ink >= min_ink, f"{path}: only {100 * ink:.2f} % of the pixels are drawn"
+    assert colours >= min_colours, f"{path}: {colours} colours"
+
+
 @pytest.fixture
 def load_case():
     from sphtank import config

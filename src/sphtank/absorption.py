@@ -27,11 +27,19 @@ from .theory import linear_waves
 DEPTH, PADDLE_X, G = 0.6, 0.2, 9.81
 # per period: (ramp periods, train periods); a longer wave gets a shorter ramp so that its tank stays short
 TRAINS = {1.0: (2, 16), 2.0: (1, 10)}
+# At dx = 0.04 m the returning wave (4-6 mm after 13 m of decay) is too small against the
+# surface's particle noise to measure a reflection of a few per cent: measure at 0.02 m.
 
 
-def train_timing(period, dx, depth=DEPTH):
-    """Gauges, wall distance and train of the check for a wave period (s) at dx (m)."""
-    ramp, periods = TRAINS.get(float(period), (2, 8))
+def _train(period, periods=None):
+    ramp, n = TRAINS.get(float(period), (2, 16))
+    return ramp, (n if periods is None else int(periods))
+
+
+def train_timing(period, dx, depth=DEPTH, periods=None):
+    """Gauges, wall distance and train of the check for a wave period (s) at dx (m); periods:
+    the train's length (default TRAINS: a returning window of 7-10 periods)."""
+    ramp, periods = _train(period, periods)
     L = float(linear_waves.wavelength(period, depth))
     cg = float(linear_waves.group_speed(period, depth))
     # 1.5 depths out, the paddle's near field is under 2 % of its wave at T >= 0.8 s (E(x) of
@@ -46,11 +54,12 @@ def train_timing(period, dx, depth=DEPTH):
                        t_ramp=ramp * period, t_stop=periods * period, t_gone=(periods + ramp) * period)
 
 
-def train_scene(period, dx, wave_height=0.04, absorption=None, name=None, depth=DEPTH, second_order=True):
+def train_scene(period, dx, wave_height=0.04, absorption=None, name=None, depth=DEPTH, second_order=True,
+                periods=None):
     """The scene of the check (config.Scene) and its timing.  absorption: the
     wavemaker.absorption section (default: enabled, with the schema's defaults)."""
-    timing = train_timing(period, dx, depth)
-    ramp, periods = TRAINS.get(float(period), (2, 8))
+    timing = train_timing(period, dx, depth, periods)
+    ramp, periods = _train(period, periods)
     s = (timing.s_near, 0.5 * (timing.s_near + timing.s_far), timing.s_far)
     duration = math.ceil(timing.returning[1] / 0.5) * 0.5 + 0.5
     doc = {
@@ -69,10 +78,11 @@ def train_scene(period, dx, wave_height=0.04, absorption=None, name=None, depth=
     return config.from_dict(doc), timing
 
 
-def measure(period, dx, out_dir=None, wave_height=0.04, absorption=None, threads=None, second_order=True):
+def measure(period, dx, out_dir=None, wave_height=0.04, absorption=None, threads=None, second_order=True,
+            periods=None):
     """Run the check; a row: the paddle's reflection coefficient and what it rests on."""
     scene, timing = train_scene(period, dx, wave_height=wave_height, absorption=absorption,
-                                second_order=second_order)
+                                second_order=second_order, periods=periods)
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(out_dir) if out_dir is not None else Path(tmp)
         if threads is not None:

@@ -24,17 +24,30 @@ def _overrides(pairs):
     """--set numerics.dx=0.02 --set run.duration=2 -> nested dict (values parsed as YAML)."""
     from .config import read_yaml
 
+    import yaml
+
     out: dict = {}
     for item in pairs or []:
-        if "=" not in item:
-            raise SystemExit(f"--set {item!r}: expected KEY=VALUE, e.g. numerics.dx=0.02")
-        key, value = item.split("=", 1)
-        node = out
+        key, sep, value = item.partition("=")
         parts = key.split(".")
+        if not sep or not all(p.strip() for p in parts):
+            _refuse(f"--set {item!r}: expected KEY=VALUE with a dotted key, e.g. --set numerics.dx=0.02")
+        try:
+            parsed = read_yaml(value)  # 1e-9 (no dot) is a number, in a list or mapping too
+        except yaml.YAMLError as exc:
+            _refuse(f"--set {item!r}: the value {value!r} is not valid YAML ({str(exc).splitlines()[0]})")
+        node = out
         for part in parts[:-1]:
             node = node.setdefault(part, {})
-        node[parts[-1]] = read_yaml(value)  # 1e-9 (no dot) is a number, in a list or mapping too
+            if not isinstance(node, dict):
+                _refuse(f"--set {item!r}: {part!r} is given a value and sub-keys")
+        node[parts[-1]] = parsed
     return out
+
+
+def _refuse(message: str):
+    print(f"sphtank: {message}", file=sys.stderr)
+    raise SystemExit(2)
 
 
 def _positive(kind):
@@ -84,11 +97,45 @@ def _wave_line(wm, depth: float, dx: float) -> str:
             f"H/L = {H / L:.3g} ({H / float(lw.breaking_limit(T, depth)):.0%} of Miche's limit), {stroke}")
 
 
+def _machine_memory() -> int:
+    """This machine's memory, bytes (0 when unknown)."""
+    import os
+
+    try:
+        return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):
+        return 0
+
+
+def _estimate_or_refuse(scene, force: bool):
+    """Print what a run would need, before anything is allocated; refuse (exit status 2) a
+    case that needs more than half this machine's memory unless force; warn of a run of
+    more than 5 million steps, naming what sets its time step."""
+    from .scene import estimate
+
+    e = estimate(scene)
+    mem = _machine_memory()
+    print(f"sphtank: {scene.name}: about {e['particles']} particles, {e['memory_bytes'] / 2**20:.0f} MiB"
+          + (f" of this machine's {mem / 2**30:.1f} GiB" if mem else "")
+          + f", dt about {e['dt']:.3g} s ({e['dt_limit']}), {e['steps']} steps", file=sys.stderr)
+    if mem and e["memory_bytes"] > 0.5 * mem and not force:
+        print(f"sphtank: {scene.name} would need {e['memory_bytes'] / 2**30:.1f} GiB, more than half of this "
+              f"machine's {mem / 2**30:.1f} GiB (numerics.dx = {scene.numerics.dx}): coarsen numerics.dx, "
+              f"shorten the tank, or pass --force", file=sys.stderr)
+        raise SystemExit(2)
+    if e["steps"] > 5_000_000 or e["dt"] < 0.1 * e["dt_cfl"]:
+        print(f"sphtank: warning: {e['steps']} steps for {scene.run.duration:g} s of simulation; the time step "
+              f"{e['dt']:.3g} s is set by {e['dt_limit']}"
+              + (f", {e['dt_cfl'] / e['dt']:.0f} times below what the fluid needs" if e["dt"] < e["dt_cfl"] else ""),
+              file=sys.stderr)
+
+
 def cmd_check(args):
     """Validate a scene and print what a run would cost."""
     from .model import Model
 
     scene = _load(args)
+    _estimate_or_refuse(scene, args.force)
     threads = _set_threads(args.threads)
     t0 = time.perf_counter()
     model = Model(scene)
@@ -139,26 +186,75 @@ def cmd_check(args):
     return 0
 
 
+def _previous_run(out: Path) -> tuple[str, str]:
+    """What an output directory holds: ('finished', status), ('interrupted', where), or
+    ('', '') for nothing of a run."""
+    from .checkpoint import NAME
+
+    run = out / "run.nc"
+    if run.exists():
+        import xarray as xr
+
+        try:
+            with xr.open_dataset(run, engine="netcdf4") as ds:
+                status = str(ds.attrs.get("status", "?"))
+                t = float(ds.attrs.get("simulated_time_s", float("nan")))
+        except (OSError, ValueError) as exc:
+            return "finished", f"unreadable ({exc})"
+        return "finished", f"status {status}, t = {t:g} s"
+    if (out / NAME).exists() or (out / "run.partial.nc").exists():
+        return "interrupted", "an interrupted run (checkpoint and partial outputs)"
+    return "", ""
+
+
+def _clear_run(out: Path):
+    """Remove a previous run's outputs and checkpoint from out (run.log is kept)."""
+    from .checkpoint import NAME
+
+    for name in ("run.nc", "fields.nc", "run.partial.nc", "fields.partial.nc", NAME, "checkpoint.pkl"):
+        (out / name).unlink(missing_ok=True)
+
+
 def cmd_run(args):
-    from .simulation import InstabilityError, Progress, from_scene
+    from .checkpoint import CheckpointError
+    from .simulation import InstabilityError, Interrupted, Progress, from_scene
 
     scene = _load(args)
     out = _out_dir(args.out)
     if out is None:
         return 2
+    kind, what = _previous_run(out)
+    if args.force:
+        _clear_run(out)
+    elif kind == "finished":
+        print(f"sphtank: --out {str(out)!r} holds a finished run ({what}); --force starts the case again "
+              f"and replaces it, or give another --out", file=sys.stderr)
+        return 2
+    elif args.resume and kind != "interrupted":
+        print(f"sphtank: --resume: --out {str(out)!r} holds no interrupted run to resume", file=sys.stderr)
+        return 2
+    _estimate_or_refuse(scene, args.force)
     handler = logging.FileHandler(out / "run.log")
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
     log.addHandler(handler)
     threads = _set_threads(args.threads)
     (out / "case.yaml").write_text(scene.to_yaml())
     log.info(f"case {scene.name} ({scene.hash()}) on {threads} thread(s) -> {out}")
-    sim = from_scene(scene, out, checkpoints=True)
     try:
-        sim.run(progress=Progress(scene.output.progress_every, terminal=not args.quiet))
+        sim = from_scene(scene, out, checkpoints=True)  # resumes an interrupted run of this scene
+    except CheckpointError as exc:
+        print(f"sphtank: {exc}", file=sys.stderr)
+        return 2
+    try:
+        sim.run(progress=Progress(scene.output.progress_every, terminal=not args.quiet), signals=True)
     except InstabilityError as exc:
         print(f"sphtank: {exc}", file=sys.stderr)
         print(f"sphtank: results up to t = {exc.time:.4f} s are in {out}", file=sys.stderr)
         return 3
+    except Interrupted as exc:
+        print(f"sphtank: interrupted ({exc}); partial outputs in {out}; the same command resumes it",
+              file=sys.stderr)
+        return 130 if str(exc).startswith("SIGINT") else 143
     log.info(f"done: {sim.model.steps} steps in {sim.wall_time:.1f} s")
     return 0
 
@@ -255,10 +351,16 @@ def main(argv=None):
     scene_args(p)
     p.add_argument("--out", required=True, help="output directory")
     p.add_argument("--quiet", action="store_true", help="no progress line on the terminal (the log keeps its lines)")
+    p.add_argument("--resume", action="store_true",
+                   help="continue the interrupted run in --out from its checkpoint (also the default when one is there)")
+    p.add_argument("--force", action="store_true",
+                   help="start again: remove a previous run's outputs and checkpoint from --out; also run a case "
+                        "larger than half this machine's memory")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("check", help="validate a scene; print particle counts, h, c0, dt, wall time")
     scene_args(p)
+    p.add_argument("--force", action="store_true", help="check a case larger than half this machine's memory")
     p.set_defaults(func=cmd_check)
 
     p = sub.add_parser("calibrate", help="tune the paddle stroke in the empty tank -> calibration.json")

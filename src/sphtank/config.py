@@ -446,9 +446,10 @@ def _check_geometry(doc: dict) -> dict:
         if wm.get("type") == "flap" and wm.get("hinge_height", 0.0) >= doc["water"]["depth"]:
             problems.append(f"wavemaker.hinge_height = {wm['hinge_height']!r}: must be below the still "
                             f"water level (< water.depth = {doc['water']['depth']!r})")
-        if wm["x"] < 3 * dx + 0.5 * wm.get("stroke", 0.0):
-            problems.append(f"wavemaker.x = {wm['x']!r}: the paddle needs room behind it; must be >= "
-                            f"3 dx + stroke/2 = {3 * dx + 0.5 * wm.get('stroke', 0.0):.4g}")
+        stroke, which = _paddle_stroke(wm, doc["water"]["depth"])
+        if wm["x"] < 3 * dx + 0.5 * stroke:
+            problems.append(f"wavemaker.x = {wm['x']!r}: the paddle needs room behind it for its {which} "
+                            f"{stroke:.4g} m; must be >= 3 dx + stroke/2 = {3 * dx + 0.5 * stroke:.4g}")
         if wm["x"] >= length - 4 * dx:
             problems.append(f"wavemaker.x = {wm['x']!r}: must be < tank.length - 4 dx = {length - 4 * dx:.4g}")
         _warn_wave_limits(wm, doc["water"]["depth"])
@@ -573,6 +574,9 @@ def _check_points_against_bodies(doc: dict, bodies: list, problems: list) -> Non
                                 f"so there is no free surface to read; place it outside that span")
 
 
+DEPTH_BREAKING = 0.78  # McCowan's H/d of a solitary wave at breaking: no wave stands higher in this depth
+
+
 def _warn_wave_limits(wm: dict, depth: float) -> None:
     """Warn (SceneWarning) when the target wave is beyond Miche's breaking limit or asks
     for Madsen's second-order term outside H L^2 / d^3 < 8 pi^2 / 3 (method.md 8.5)."""
@@ -587,6 +591,10 @@ def _warn_wave_limits(wm: dict, depth: float) -> None:
     if H > h_max:
         warnings.warn(f"wavemaker.wave_height = {H!r}: beyond the breaking limit H_max = {h_max:.4g} m "
                       f"(Miche, T = {T!r} s, d = {depth!r} m); the wave will break", SceneWarning, stacklevel=3)
+    if H > DEPTH_BREAKING * depth:
+        warnings.warn(f"wavemaker.wave_height = {H!r}: H/d = {H / depth:.3g} is beyond the depth-limited "
+                      f"breaking index {DEPTH_BREAKING} (d = {depth!r} m); the wave breaks as it leaves the "
+                      "paddle", SceneWarning, stacklevel=3)
     if wm.get("second_order", True) and not linear_waves.madsen_valid(H, T, depth):
         u = float(linear_waves.ursell_number(H, T, depth))
         warnings.warn(f"wavemaker.second_order = true with wave_height = {H!r}, wave_period = {T!r}: "
@@ -600,6 +608,25 @@ def _warn_wave_limits(wm: dict, depth: float) -> None:
 # committed cases have 25, the smoke profile's T = 0.8 s wave at dx = 0.04 m, to 154).
 WAVE_MIN_SUPPORTS = 4
 WAVE_FEW_SPACINGS = 20
+
+
+def _paddle_stroke(wm: dict, depth: float) -> tuple[float, str]:
+    """The stroke (m, peak to peak at the still water level) the paddle will make and what it
+    is: the given `stroke`, else Biesel's for the target wave (piston, with Madsen's term,
+    or flap), 0 for a motion file (its own range is checked when it is read)."""
+    from .theory import linear_waves
+
+    if "stroke" in wm:
+        return float(wm["stroke"]), "stroke"
+    H, T = wm.get("wave_height"), wm.get("wave_period")
+    if "motion_file" in wm or not H or not T or H <= 0 or T <= 0:
+        return 0.0, "stroke"
+    if wm.get("type", "piston") == "flap":
+        return float(linear_waves.flap_stroke(H, T, depth, wm.get("hinge_height", 0.0))), "Biesel stroke"
+    s = float(linear_waves.piston_stroke(H, T, depth))
+    if wm.get("second_order", True):
+        s += 2.0 * abs(float(linear_waves.madsen_second_order_amplitude(H, T, depth)))
+    return s, "Biesel stroke"
 
 
 def _check_wave_resolution(wm: dict, depth: float, dx: float, h_over_dx: float, problems: list) -> None:
@@ -736,6 +763,10 @@ def _check_moorings(doc: dict, derived: dict, problems: list) -> None:
             problems.append(f"{key}.anchor = ({xa:.4g}, {ya:.4g}): outside the tank; the line is longer than the "
                             f"geometry allows (anchors need 0 <= x <= {tank['length']!r}, 0 <= y <= {tank['height']!r})")
             continue
+        if ya >= depth:
+            problems.append(f"{key}.anchor = ({xa:.4g}, {ya:.4g}): above the still water level; a taut mooring "
+                            f"is anchored in the water, on or above the bed: must have 0 <= y < water.depth = {depth!r}")
+            continue
         if math.hypot(xa - xf, ya - yf) < dx:
             problems.append(f"{key}: the line from fairlead to anchor is shorter than dx = {dx!r}")
             continue
@@ -826,8 +857,13 @@ def load(path: str | Path, overrides: dict | None = None) -> Scene:
     path = Path(path)
     if not path.exists():
         raise SceneError(f"scene file {str(path)!r} does not exist")
+    if not path.is_file():
+        raise SceneError(f"scene file {str(path)!r} is not a file")
     try:
-        doc = read_yaml(path.read_text())
+        doc = read_yaml(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as exc:
+        raise SceneError(f"scene file {str(path)!r} is not text (UTF-8 YAML): byte {exc.start} is "
+                         f"0x{exc.object[exc.start]:02x}") from None
     except yaml.YAMLError as exc:
         raise SceneError(f"scene file {str(path)!r} is not valid YAML: {exc}") from None
     if overrides:

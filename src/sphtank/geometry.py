@@ -45,6 +45,11 @@ def signed_area(v: np.ndarray) -> float:
     return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
 
 
+def perimeter(v: np.ndarray) -> float:
+    """Length of a closed outline (n, 2), m."""
+    return float(np.sum(np.hypot(*(np.roll(v, -1, axis=0) - v).T)))
+
+
 def area_centroid(v: np.ndarray):
     """(area m2, (x, y) of the centroid m) of a simple polygon."""
     x, y = v[:, 0], v[:, 1]

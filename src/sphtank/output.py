@@ -113,6 +113,30 @@ def provenance_details(lines, code=False) -> str:
     return "\n<details><summary>Provenance</summary>\n\n" + body + "\n</details>\n"
 
 
+def partial_path(path: str | Path) -> Path:
+    """Where a result lives until its run ends: run.nc -> run.partial.nc.  Only a run that
+    completed (or stopped on an instability, which is its result) takes the final name."""
+    path = Path(path)
+    return path.with_name(f"{path.stem}.partial{path.suffix}")
+
+
+def is_final(status: str) -> bool:
+    """A run status whose outputs take their final names: completed, or failed (the guards
+    stopped it; that is its result).  Running and interrupted runs stay partial."""
+    return status == "completed" or status.startswith("failed")
+
+
+def write_result(ds, path: str | Path, status: str, encoding: dict | None = None) -> Path:
+    """Write a run's dataset under its final name when the status is final (and remove the
+    partial file), under partial_path(path) otherwise."""
+    path = Path(path)
+    if is_final(status):
+        write_netcdf(ds, path, encoding=encoding)
+        partial_path(path).unlink(missing_ok=True)
+        return path
+    return write_netcdf(ds, partial_path(path), encoding=encoding)
+
+
 def write_netcdf(ds, path: str | Path, encoding: dict | None = None) -> Path:
     """Write a dataset to a temporary name beside ``path`` and rename it when complete,
     so that an interrupted write never leaves a file that looks finished."""

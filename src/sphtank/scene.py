@@ -159,3 +159,43 @@ def build(scene: Scene) -> Particles:
     if scene.wavemaker is not None:
         parts.append(paddle(scene))
     return concatenate(parts)
+
+
+# bytes per particle of a Model: the particles' float and integer fields and their sort
+# scratch (2 x (13 float64 + 2 int64)), the rates, pressure and step-limit arrays (9 float64),
+# the boundary sums (6 float64), four int64 indices, a neighbour list of about 48 int32 and
+# two int8 flags; each snapshot kept in memory until the run ends adds 6 float64
+MODEL_BYTES = 2 * (13 * 8 + 2 * 8) + 9 * 8 + 6 * 8 + 4 * 8 + 48 * 4 + 2
+SNAPSHOT_BYTES = 6 * 8
+
+
+def estimate(scene: Scene) -> dict:
+    """What a run of the scene would need, from its geometry alone (nothing allocated):
+    particles, memory (bytes), the time step (s) and steps of the run, and what limits dt
+    (the CFL number on c0, or a mooring line's stiffness)."""
+    t, n, w = scene.tank, scene.numerics, scene.water
+    dx = n.dx
+    th = wall_layers(n) * dx
+    fluid = round((w.x_max - w.x_min) / dx) * round(w.depth / dx)
+    for b in scene.bodies:
+        v = np.asarray(b.outline(), dtype=float)
+        inside = max(0.0, min(v[:, 1].max(), w.depth) - max(v[:, 1].min(), 0.0))
+        fluid -= int(inside * (v[:, 0].max() - v[:, 0].min()) / dx**2)
+    walls = (t.length + 2 * th) * th / dx**2 + 2 * th * t.height / dx**2
+    paddle_n = th * t.height / dx**2 if scene.wavemaker is not None else 0.0
+    bodies = sum(geometry.perimeter(np.asarray(b.outline(), dtype=float)) * wall_layers(n) / dx
+                 for b in scene.bodies)
+    total = int(max(fluid, 0) + walls + paddle_n + bodies)
+    dt = dt_cfl = n.cfl * n.h / scene.c0
+    limit = "the CFL number on c0"
+    for b in scene.bodies:
+        if not b.is_free:
+            continue
+        k = sum(ml.stiffness for ml in scene.moorings if ml.body == b.name)
+        if k > 0 and 0.1 * math.sqrt(b.mass / k) < dt:
+            dt = 0.1 * math.sqrt(b.mass / k)
+            limit = f"body {b.name!r}'s lines (dt <= 0.1 sqrt(M / sum k), M = {b.mass:.4g} kg/m, sum k = {k:.4g} N/m2)"
+    snaps = len(scene.output.snapshot_times)
+    return {"particles": total, "memory_bytes": total * (MODEL_BYTES + snaps * SNAPSHOT_BYTES),
+            "dt": dt, "dt_cfl": dt_cfl, "steps": int(math.ceil((scene.run.duration + n.relaxation_time) / dt)),
+            "dt_limit": limit}

@@ -34,6 +34,46 @@ log = logging.getLogger("sphtank")
 FIELD_NAMES = ("x", "y", "vx", "vy", "rho")
 
 
+class Interrupted(Exception):
+    """The run stopped on request (SIGTERM, SIGINT) after a whole step; its outputs are
+    partial and its checkpoint is current."""
+
+
+class _stop_on_signals:
+    """While the run runs, SIGTERM and SIGINT (and SIGHUP) ask it to stop after the step in
+    progress; the previous handlers come back afterwards.  Only in the main thread."""
+
+    SIGNALS = ("SIGTERM", "SIGINT", "SIGHUP")
+
+    def __init__(self, sim):
+        self.sim = sim
+        self.saved = {}
+
+    def __enter__(self):
+        import signal
+        import threading
+
+        if threading.current_thread() is not threading.main_thread():
+            return self
+        for name in self.SIGNALS:
+            sig = getattr(signal, name, None)
+            if sig is not None:
+                self.saved[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def _handle(self, signum, frame):
+        import signal
+
+        self.sim.request_stop(signal.Signals(signum).name)
+
+    def __exit__(self, *exc):
+        import signal
+
+        for sig, handler in self.saved.items():
+            signal.signal(sig, handler)
+        return False
+
+
 class InstabilityError(RuntimeError):
     """The run went unstable; the message says when, where and what."""
 
@@ -276,7 +316,7 @@ class TimeSeriesWriter:
         ds = self.dataset()
         ds.attrs.update(_provenance(sim))
         ds.attrs.update(sim.run_attrs(status))
-        output.write_netcdf(ds, self.path)
+        output.write_result(ds, self.path, status)
 
 
 class SnapshotWriter:
@@ -355,7 +395,7 @@ class SnapshotWriter:
         ds.attrs.update(_provenance(sim))
         ds.attrs.update(sim.run_attrs(status))
         enc = {k: dict(output.ENCODING_FLOAT32) for k in self.fields}
-        output.write_netcdf(ds, self.path, encoding=enc)
+        output.write_result(ds, self.path, status, encoding=enc)
 
 
 def _provenance(sim) -> dict:
@@ -413,6 +453,7 @@ class Simulation:
         self.wall_time = 0.0
         self.resumed_wall_time = 0.0  # wall time of the runs before a resume, s
         self.status = "not started"
+        self.stop_requested = ""  # set by request_stop (a signal): stop after this step
         self.provenance = None  # output.provenance() as the run (or resume) starts
         sc = model.scene
         self._guard_args = (sc.fluid.reference_density, sc.numerics.density_bound,
@@ -500,7 +541,32 @@ class Simulation:
                                    f"{duration} s): {e}", e.time, e.step, e.particle, e.quantity) from None
         log.info(f"relaxed the fluid for {duration} s before t = 0 (tau = {tau} s, {steps} steps)")
 
-    def run(self, progress: bool | Progress = False):
+    def request_stop(self, reason: str):
+        """Ask the run to stop after the step in progress (a signal handler's call): it then
+        saves a checkpoint, writes its outputs as partial with status 'interrupted: reason'
+        and raises Interrupted."""
+        self.stop_requested = reason
+
+    def _stop(self):
+        reason = self.stop_requested
+        cb = self.callbacks.get("checkpoint")
+        if cb is not None and self.model.steps > 0:
+            from .checkpoint import save
+
+            save(self, cb.path)
+        raise Interrupted(f"{reason} at t = {self.model.time:.6f} s, step {self.model.steps}"
+                          + ("; resumable from its checkpoint" if cb is not None else ""))
+
+    def run(self, progress: bool | Progress = False, signals=False):
+        """Run to stop_time.  signals=True (the command line, the workflow): SIGTERM and
+        SIGINT stop the run cleanly after the step in progress (request_stop) instead of
+        killing it mid-step."""
+        if signals:
+            with _stop_on_signals(self):
+                return self._run(progress)
+        return self._run(progress)
+
+    def _run(self, progress):
         m = self.model
         prog = progress if isinstance(progress, Progress) else (Progress(m.scene.output.progress_every)
                                                                  if progress else None)
@@ -536,6 +602,8 @@ class Simulation:
                 self._fire()
                 if prog is not None and prog(self):
                     self._flush()
+                if self.stop_requested:
+                    self._stop()
             if prog is not None:
                 prog(self, force=True)
                 if prog.tty:
@@ -543,6 +611,10 @@ class Simulation:
         except InstabilityError as exc:
             log.error(str(exc))
             self._finalize(f"failed: {exc}")
+            raise
+        except Interrupted as exc:
+            log.warning(f"interrupted: {exc}")
+            self._finalize(f"interrupted: {exc}")
             raise
         except BaseException as exc:  # KeyboardInterrupt too: keep what we have
             self._finalize(f"interrupted: {type(exc).__name__}: {exc}")
@@ -563,9 +635,9 @@ class Simulation:
 
 def from_scene(scene, out_dir, checkpoints=False) -> Simulation:
     """The standard simulation of a scene: run.nc and fields.nc in out_dir; with
-    checkpoints=True also out_dir/checkpoint.pkl every output.checkpoint_every seconds,
+    checkpoints=True also out_dir/checkpoint.npz every output.checkpoint_every seconds,
     and a resume from it when one of the same scene is there."""
-    from .checkpoint import Checkpoint, restore
+    from .checkpoint import NAME, Checkpoint, restore
 
     out_dir = Path(out_dir)
     model = Model(scene)
@@ -575,7 +647,7 @@ def from_scene(scene, out_dir, checkpoints=False) -> Simulation:
         sim.outputs["fields"] = SnapshotWriter(model, out_dir / "fields.nc",
                                                Times(scene.output.snapshot_times))
     if checkpoints and scene.output.checkpoint_every > 0:
-        path = out_dir / "checkpoint.pkl"
+        path = out_dir / NAME
         sim.callbacks["checkpoint"] = Checkpoint(path, Seconds(scene.output.checkpoint_every))
         sim.checkpoint_path = path
         restore(sim, path)
@@ -583,4 +655,4 @@ def from_scene(scene, out_dir, checkpoints=False) -> Simulation:
 
 
 __all__ = ["Simulation", "TimeSeriesWriter", "SnapshotWriter", "Seconds", "Times", "Progress",
-           "InstabilityError", "from_scene"]
+           "InstabilityError", "Interrupted", "from_scene"]

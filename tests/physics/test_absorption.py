@@ -1,11 +1,14 @@
-"""The absorbing piston in SPH (sphtank.absorption, method.md 8.13-8.16): a finite train
-sent to the tank's end wall and back, at dx = 0.04 m to keep CI short.  The same check at
-the profile's dx is `snakemake benchmark`'s results/<profile>/benchmark/absorption.csv.
+"""The absorbing piston in SPH (sphtank.absorption, docs/method.md 8.13-8.17): an 8-period
+train of T = 1 s sent to the end wall of a 3.6 m tank and back, at dx = 0.02 m (about 40 s;
+at 0.04 m the returning wave is too small against the surface's particle noise to measure a
+few per cent).  The longer trains at T = 1 s and 2 s are `snakemake benchmark`'s
+results/<profile>/benchmark/absorption.csv.
 
 Measured before the absorption fix (the plain (8.8), gauge at 5 dx, no filter) on this
-scene at T = 1 s: the paddle velocity's variance above 3 wave frequencies 2.0 % of the
-whole after the ramp and 6.9 % while it only absorbs, and the paddle re-reflecting about
-half of the wave that came back (a 0.67 Hz wobble besides)."""
+scene: the paddle re-reflected 37 % of the wave that came back (32 % at the gauges), and its
+velocity held 1.1 % of its variance above 3 wave frequencies after the ramp, 1.9 % while it
+only absorbed; now 3.4 % and under 0.01 %.
+"""
 import numpy as np
 import pytest
 import xarray as xr
@@ -14,13 +17,13 @@ from sphtank import absorption, simulation
 from sphtank.analysis.noise import high_share
 from sphtank.analysis.paddle import paddle_reflection
 
-DX = 0.04
+DX = 0.02
 
 
-@pytest.fixture(scope="module", params=[1.0, 2.0], ids=["T1", "T2"])
+@pytest.fixture(scope="module", params=[1.0], ids=["T1"])
 def train(request, tmp_path_factory):
     period = request.param
-    scene, timing = absorption.train_scene(period, DX)
+    scene, timing = absorption.train_scene(period, DX, periods=8)
     out = tmp_path_factory.mktemp(f"train_T{period:g}")
     simulation.from_scene(scene, out).run()
     return scene, timing, xr.open_dataset(out / "run.nc", engine="netcdf4").load()

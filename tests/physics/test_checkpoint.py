@@ -1,7 +1,8 @@
-"""A run killed with SIGKILL and resumed from its checkpoint gives the same result as an
-uninterrupted run (bitwise on one thread); interrupted writes leave nothing finished-looking."""
+"""A run killed with SIGKILL, or stopped by SIGTERM, and resumed from its checkpoint gives
+the same result as an uninterrupted run (bitwise on one thread); interrupted writes and runs
+leave nothing finished-looking; a damaged checkpoint is reported with the remedy, and a
+pickle is never loaded."""
 import os
-import pickle
 import signal
 import subprocess
 import sys
@@ -29,20 +30,21 @@ def _scene_file(tmp_path, load_case, moored=False):
     return path
 
 
-def _run(scene, out, env):
+def _run(scene, out, env, *extra):
     return subprocess.Popen([sys.executable, "-m", "sphtank.cli", "run", str(scene), "--out", str(out),
-                             "--quiet"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                             "--quiet", *extra], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
 
 
-@pytest.mark.parametrize("moored", [False, True], ids=["still_water", "moored_body"])
-def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, load_case, moored):
+@pytest.mark.parametrize("moored, how", [(False, signal.SIGKILL), (True, signal.SIGKILL), (True, signal.SIGTERM)],
+                         ids=["still_water_SIGKILL", "moored_body_SIGKILL", "moored_body_SIGTERM"])
+def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, load_case, moored, how):
     scene = _scene_file(tmp_path, load_case, moored)
     env = {**os.environ, "NUMBA_NUM_THREADS": "1"}
     ref = _run(scene, tmp_path / "ref", env)
     assert ref.wait(timeout=600) == 0, ref.stderr.read().decode()
     # the same run, killed once two checkpoints exist
     proc = _run(scene, tmp_path / "cut", env)
-    ckpt = tmp_path / "cut" / "checkpoint.pkl"
+    ckpt = tmp_path / "cut" / "checkpoint.npz"
     t0 = time.time()
     seen = 0.0
     while time.time() - t0 < 600:
@@ -53,16 +55,21 @@ def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, load_case, moo
         if proc.poll() is not None:
             pytest.fail("the run finished before it could be killed")
         time.sleep(0.005)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    proc.send_signal(how)
+    rc = proc.wait()
     assert ckpt.exists()
-    partial = tmp_path / "cut" / "run.nc"
-    if partial.exists():  # a progress flush, marked as not finished
+    assert not (tmp_path / "cut" / "run.nc").exists() and not (tmp_path / "cut" / "fields.nc").exists()
+    partial = tmp_path / "cut" / "run.partial.nc"
+    if how == signal.SIGTERM:  # a clean stop: partial outputs say so, the exit status too
+        assert rc == 143, proc.stderr.read().decode()
+        with xr.open_dataset(partial, engine="netcdf4") as ds:
+            assert ds.attrs["status"].startswith("interrupted: SIGTERM")
+    elif partial.exists():  # a progress flush, marked as not finished
         with xr.open_dataset(partial, engine="netcdf4") as ds:
             assert ds.attrs["status"] == "running"
     again = _run(scene, tmp_path / "cut", env)
     assert again.wait(timeout=600) == 0, again.stderr.read().decode()
-    assert not ckpt.exists()
+    assert not ckpt.exists() and not partial.exists()
     for name in ("run.nc", "fields.nc"):
         with xr.open_dataset(tmp_path / "ref" / name, engine="netcdf4") as a, \
                 xr.open_dataset(tmp_path / "cut" / name, engine="netcdf4") as b:
@@ -102,34 +109,57 @@ def test_interrupted_text_write_keeps_the_previous_file(tmp_path, monkeypatch):
     assert target.read_text() == "old\n"
 
 
-def test_checkpoint_in_the_row_cell_order_resumes_with_its_lists_rebuilt(tmp_path, load_case):
-    """A checkpoint written before the cells ran in columns (no cell_order, lists in row
-    order) resumes: the particles are kept and the cell and neighbour lists rebuilt, so
-    that they are exactly those a fresh sort of the same particles gives."""
-    scene = load_case("still_water", numerics={"dx": 0.04}, run={"duration": 0.2},
-                      output={"snapshot_times": []})
+def test_damaged_checkpoint_is_reported_with_the_remedy(tmp_path, load_case):
+    from sphtank.checkpoint import CheckpointError
+
+    scene = load_case("still_water", numerics={"dx": 0.04}, run={"duration": 0.2}, output={"snapshot_times": []})
     sim = simulation.from_scene(scene, tmp_path / "a")
-    for _ in range(50):
+    for _ in range(20):
         sim.model.advance(sim.model.prepare())
-    path = tmp_path / "old.pkl"
+    path = tmp_path / "checkpoint.npz"
     save(sim, path)
-    with open(path, "rb") as fh:
-        state = pickle.load(fh)
-    del state["cell_order"]
-    for name in ("cell_of", "cell_start", "nbr"):  # what the row-order lists would not match
-        state["arrays"][name] = np.zeros_like(state["arrays"][name])
-    with open(path, "wb") as fh:
-        pickle.dump(state, fh)
-    again = simulation.from_scene(scene, tmp_path / "b")
-    assert restore(again, path)
-    m, fresh = again.model, Model(scene)
-    order_a, order_b = np.argsort(sim.model.p.pid), np.argsort(m.p.pid)  # the sort may reorder them
-    np.testing.assert_array_equal(sim.model.p.f[:, order_a], m.p.f[:, order_b])
-    fresh.p.f[:] = m.p.f
-    fresh.p.i[:] = m.p.i
-    fresh.sort()
-    for name in ("cell_of", "cell_start", "nbr_count"):
-        np.testing.assert_array_equal(getattr(m, name), getattr(fresh, name), err_msg=name)
-    assert m.time == sim.model.time and m.steps == sim.model.steps
-    again.run()  # and the resumed run finishes
-    assert again.model.time == pytest.approx(0.2)
+    data = path.read_bytes()
+    path.write_bytes(data[: len(data) // 2])  # truncated: a full disk, a kill mid-copy
+    with pytest.raises(CheckpointError, match="cannot be read.*delete .* or rerun with --force"):
+        restore(simulation.from_scene(scene, tmp_path / "b"), path)
+    # a flipped byte inside an array: the checksum catches what the archive does not
+    save(sim, path)
+    with np.load(path) as z:
+        arrays = {k: z[k] for k in z.files}
+    arrays["f"] = arrays["f"].copy()
+    arrays["f"][0, 0] += 1e-9
+    np.savez(path, **arrays)
+    with pytest.raises(CheckpointError, match="damaged"):
+        restore(simulation.from_scene(scene, tmp_path / "c"), path)
+
+
+def test_a_pickle_checkpoint_is_never_loaded(tmp_path, load_case):
+    # a planted checkpoint.pkl that would run code if unpickled: ignored with a warning
+    scene = load_case("still_water", numerics={"dx": 0.04}, run={"duration": 0.2}, output={"snapshot_times": []})
+    marker = tmp_path / "ran"
+    planted = ("import os; os.system('touch " + str(marker) + "')")
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "checkpoint.pkl").write_bytes(
+        b"cos\nsystem\n(S'" + f"touch {marker}".encode() + b"'\ntR.")
+    sim = simulation.from_scene(scene, tmp_path / "out", checkpoints=True)
+    assert sim.model.steps == 0 and not marker.exists(), planted
+
+
+def test_cli_refuses_a_finished_out_and_starts_again_with_force(tmp_path, load_case):
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(yaml.safe_dump(load_case("still_water", numerics={"dx": 0.04}, run={"duration": 0.05},
+                                              output={"snapshot_times": []}).raw))
+    env = {**os.environ, "NUMBA_NUM_THREADS": "1"}
+    first = _run(scene, tmp_path / "out", env)
+    assert first.wait(timeout=600) == 0
+    stamp = (tmp_path / "out" / "run.nc").stat().st_mtime_ns
+    again = _run(scene, tmp_path / "out", env)
+    assert again.wait(timeout=600) == 2
+    err = again.stderr.read().decode()
+    assert "holds a finished run (status completed" in err and "--force" in err
+    assert (tmp_path / "out" / "run.nc").stat().st_mtime_ns == stamp  # untouched
+    forced = _run(scene, tmp_path / "out", env, "--force")
+    assert forced.wait(timeout=600) == 0
+    assert (tmp_path / "out" / "run.nc").stat().st_mtime_ns != stamp
+    resume = _run(scene, tmp_path / "out2", env, "--resume")
+    assert resume.wait(timeout=600) == 2 and "no interrupted run" in resume.stderr.read().decode()

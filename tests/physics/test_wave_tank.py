@@ -110,34 +110,6 @@ def test_motion_file_errors_name_the_problem(tmp_path):
         config.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(tmp_path / "none.txt")}})
 
 
-def test_active_absorption_halves_the_waves_left_in_a_closed_tank(tmp_path):
-    """A 3 m tank closed by a wall, no damping zone: the piston sends three periods and
-    then holds still (fixed) or absorbs what the wall sends back.  The rms elevation at
-    mid-tank over 9-14 s, measured at dx = 0.025 (run here since session 16, to keep CI
-    within its 15 minutes: 36 s against about 60 s): 0.0087 m with a fixed paddle and
-    0.0046 m (0.53 of it) with absorption; at dx = 0.02 0.0092 m and 0.0044 m (0.47).
-    Asserted below 0.6 of it."""
-    import yaml
-    from conftest import CASES
-
-    rms = {}
-    for mode in ("fixed", "absorbing"):
-        over = {"name": f"closed_{mode}", "tank": {"length": 3.0}, "run": {"duration": 14.0},
-                "numerics": {"dx": 0.025},
-                "wavemaker": {"periods": 3, "second_order": False}, "output": {"snapshot_times": []},
-                "gauges": [{"name": "mid", "x": 1.5}]}
-        if mode == "absorbing":
-            over["wavemaker"]["absorption"] = {"enabled": True}
-        doc = config.merge(yaml.safe_load((CASES / "wave_tank.yaml").read_text()), over)
-        del doc["damping"]
-        scene = config.from_dict(doc)
-        simulation.from_scene(scene, tmp_path / mode).run()
-        run = xr.open_dataset(tmp_path / mode / "run.nc", engine="netcdf4")
-        late = run.elevation.sel(gauge="mid").where(run.time >= 9.0, drop=True)
-        rms[mode] = float(np.sqrt((late**2).mean()))
-    assert rms["absorbing"] < 0.6 * rms["fixed"]
-
-
 def test_calibrated_empty_tank_meets_height_reflection_and_level(tmp_path, piston):
     """The empty tank of case 2 (d = 0.6 m, dx = 0.02, T = 1.0 s, H = 0.046 m), calibrated
     over 20 s: H at x = 2.95 m within 3 % of the target, the damping zone's reflection

@@ -5,6 +5,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+from conftest import assert_figure
 import pandas as pd
 import pytest
 import xarray as xr
@@ -209,7 +210,7 @@ def test_figures_and_table_write_files(scene, tmp_path):
         for reference, tag in ((None, "none"), (ref, "ref")):
             path = tmp_path / "figures" / f"{mod.__name__.rsplit('.', 1)[1]}_{tag}.png"
             mod.make(run, scene, (1.0, 6.0), path, reference=reference)
-            assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+            assert_figure(path)
     assert not list((tmp_path / "figures").glob(".*"))  # no temporary file left
     out = fig07_case2_spectra.make(run, scene, (1.0, 6.0), tmp_path / "f7.png", reference=ref)
     assert abs(out["W3"]["sph"][0] - AMPLITUDE["W3"]) < 1e-9

@@ -141,14 +141,15 @@ def test_a_scene_file_reads_exponent_numbers_without_a_dot(tmp_path):
 
 def test_wave_beyond_breaking_limit_warns_naming_the_key(load_case):
     # Miche at T = 1.0 s, d = 0.6 m: H_max = 0.142 L tanh(kd) = 0.215 m
+    # (the paddle moved out to make room for the 0.30 m stroke such a wave needs)
     with pytest.warns(config.SceneWarning, match=r"wavemaker.wave_height = 0.25: beyond the breaking limit H_max = 0.215"):
-        load_case("wave_tank", wavemaker={"wave_height": 0.25})
+        load_case("wave_tank", wavemaker={"wave_height": 0.25, "x": 0.4})
 
 
 def test_madsen_outside_validity_warns_naming_the_key(load_case):
     # T = 4 s, d = 0.6 m, H = 0.1 m: H L^2 / d^3 = 43 > 8 pi^2 / 3 = 26.3
     with pytest.warns(config.SceneWarning, match=r"wavemaker.second_order = true .* outside Madsen's validity"):
-        load_case("wave_tank", wavemaker={"wave_height": 0.1, "wave_period": 4.0},
+        load_case("wave_tank", wavemaker={"wave_height": 0.1, "wave_period": 4.0, "x": 0.4},
                   damping={"x_start": 3.0, "length": 4.0})
 
 
@@ -286,3 +287,103 @@ def test_cli_check_describes_the_target_wave_against_dx(load_case):
     line = cli._wave_line(scene.wavemaker, scene.water.depth, scene.numerics.dx)
     assert line.startswith("wave: T = 1.0 s, H = 0.04 m, L = 1.538 m (77 dx), H = 2 dx, kd = 2.45, H/L = 0.026 (19% ")
     assert "Biesel stroke 0.0217" in line
+
+
+@pytest.mark.parametrize("key, value", [
+    ("numerics.alpha", ".nan"), ("wavemaker.wave_height", ".inf"), ("run.duration", ".inf"),
+    ("water.depth", ".inf"), ("numerics.cfl", ".nan"), ("numerics.dx", ".nan"),
+    ("wavemaker.wave_period", ".nan"), ("output.every", ".nan"), ("damping.strength", "-.inf")])
+def test_non_finite_numbers_are_refused_naming_the_key(tmp_path, key, value):
+    # a NaN compares false against every bound, so the schema alone let these through
+    import subprocess
+    import sys
+
+    from conftest import CASES
+
+    out = subprocess.run([sys.executable, "-m", "sphtank.cli", "check", str(CASES / "wave_tank.yaml"),
+                          "--set", f"{key}={value}"], capture_output=True, text=True)
+    assert out.returncode == 2
+    assert f"{key} = " in out.stderr and "must be a finite number" in out.stderr
+    assert "Traceback" not in out.stderr
+
+
+def test_non_finite_body_mass_and_line_stiffness_are_refused(load_case):
+    case2 = load_case("peng2013").raw
+    for over in ({"bodies": [{**case2["bodies"][0], "mass": float("inf")}]},
+                 {"moorings": [{**case2["moorings"][0], "stiffness": float("inf")}, case2["moorings"][1]]}):
+        with pytest.raises(SceneError, match=r"(bodies\[0\]\.mass|moorings\[0\]\.stiffness) = inf: must be a finite"):
+            load_case("peng2013", **over)
+
+
+def test_a_wave_past_the_depth_breaking_limit_warns(load_case):
+    with pytest.warns(config.SceneWarning, match=r"H/d = 0.833 is beyond the depth-limited breaking index 0.78"):
+        load_case("wave_tank", wavemaker={"wave_height": 0.5, "wave_period": 1.0, "x": 0.4}, water={"x_min": 0.4})
+
+
+def test_the_biesel_stroke_needs_room_behind_the_paddle(load_case):
+    # no `stroke` given: Biesel's (with Madsen's term) is what the paddle will make
+    with pytest.raises(SceneError, match=r"wavemaker.x = 0.2: the paddle needs room behind it for its Biesel "
+                                         r"stroke 1.\d+ m; must be >= 3 dx \+ stroke/2"):
+        load_case("wave_tank", wavemaker={"wave_period": 4.0, "wave_height": 0.3})
+
+
+def test_an_anchor_above_the_water_is_refused(load_case):
+    case2 = load_case("peng2013").raw
+    lines = [{k: v for k, v in ml.items() if k != "angle"} | {"anchor": [2.2, 0.8], "pretension": 100.0}
+             if ml["name"] == "seaward" else ml for ml in case2["moorings"]]
+    with pytest.raises(SceneError, match=r"moorings\[0\] \(seaward\)\.anchor = \(2.2, 0.8\): above the still water level"):
+        load_case("peng2013", moorings=lines)
+
+
+def test_check_refuses_a_case_larger_than_half_the_memory_before_allocating(capsys):
+    import time
+
+    from conftest import CASES
+    from sphtank.cli import main
+
+    t0 = time.perf_counter()
+    with pytest.raises(SystemExit) as exc:
+        main(["check", str(CASES / "wave_tank.yaml"), "--set", "numerics.dx=0.0002"])
+    assert exc.value.code == 2 and time.perf_counter() - t0 < 5.0
+    err = capsys.readouterr().err
+    assert "more than half of this machine's" in err and "--force" in err and "particles" in err
+
+
+def test_check_warns_of_a_stiff_line_setting_millions_of_steps(capsys):
+    from sphtank import config
+    from sphtank.cli import _estimate_or_refuse
+    from conftest import CASES
+
+    case2 = config.load(CASES / "peng2013.yaml").raw
+    scene = config.load(CASES / "peng2013.yaml",
+                        {"moorings": [{**ml, "stiffness": 1e12} for ml in case2["moorings"]],
+                         "run": {"duration": 1.0}})
+    _estimate_or_refuse(scene, force=False)
+    err = capsys.readouterr().err
+    assert "warning:" in err and "steps for 1 s" in err and "lines (dt <= 0.1 sqrt(M / sum k)" in err
+
+
+@pytest.mark.parametrize("text, match", [
+    (b"\x95\x00\xff\x13binary", "is not text"),
+    (b"name: x\ntank: {length: 2\n", "is not valid YAML")])
+def test_unreadable_scene_files_fail_with_exit_status_2(tmp_path, text, match):
+    import subprocess
+    import sys
+
+    path = tmp_path / "bad.yaml"
+    path.write_bytes(text)
+    out = subprocess.run([sys.executable, "-m", "sphtank.cli", "check", str(path)], capture_output=True, text=True)
+    assert out.returncode == 2 and match in out.stderr and "Traceback" not in out.stderr
+
+
+@pytest.mark.parametrize("pair, match", [
+    ("numerics.dx", "expected KEY=VALUE"), ("=3", "expected KEY=VALUE"), ("numerics.dx=[1,", "not valid YAML")])
+def test_malformed_set_fails_with_exit_status_2(pair, match):
+    import subprocess
+    import sys
+
+    from conftest import CASES
+
+    out = subprocess.run([sys.executable, "-m", "sphtank.cli", "check", str(CASES / "wave_tank.yaml"), "--set", pair],
+                         capture_output=True, text=True)
+    assert out.returncode == 2 and match in out.stderr and "Traceback" not in out.stderr

@@ -138,10 +138,9 @@ def write_fields(path, n_snap=5, times0=10.0):
 
 
 def check_png(path):
-    with open(path, "rb") as f:
-        head = f.read(8)
-    assert head == b"\x89PNG\r\n\x1a\n"
-    assert path.stat().st_size > 1000
+    from conftest import assert_figure
+
+    assert_figure(path)
 
 
 @pytest.mark.parametrize("name,study", [

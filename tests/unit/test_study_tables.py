@@ -358,14 +358,25 @@ def test_conclusions_not_reproduced_on_studies_built_to_violate_them(tmp_path):
     assert summary.verdict.tolist() == [NOT_REPRODUCED] * 4
 
 
-def test_conclusions_cannot_be_decided_on_a_smoke_run_with_nans(tmp_path):
+def test_conclusions_say_a_smoke_run_cannot_judge_them(tmp_path):
+    # every height NaN (runs that end before steady waves reach the gauges): no verdicts
     nan6 = {"reflected_height": np.full(6, np.nan), "transmitted_height_1": np.full(6, np.nan)}
     immersion = immersion_study(nan6, nan6)
     length = length_study(np.full(7, np.nan), np.full(7, np.nan))
     density = density_study(transmitted_height_1=np.full(3, np.nan))
     summary = ts.conclusions(immersion, length, density, tmp_path / "c.md")
-    assert summary.verdict.tolist() == [UNDECIDED] * 4
-    assert (tmp_path / "c.md").read_text().count("**Verdict: cannot be decided.**") == 4
+    assert summary.verdict.tolist() == [ts.NOT_JUDGED] * 4
+    md = (tmp_path / "c.md").read_text()
+    assert "cannot judge the paper's conclusions" in md and "Verdict" not in md and REPRODUCED not in md
+
+
+def test_conclusions_cannot_be_decided_where_one_study_point_is_missing(tmp_path):
+    floating = _paper_floating()
+    floating["reflected_height"] = floating["reflected_height"].copy()
+    floating["reflected_height"][2] = np.nan
+    summary = ts.conclusions(immersion_study(floating), length_study(), density_study(), tmp_path / "c.md")
+    assert summary.verdict.tolist()[0] == UNDECIDED
+    assert "**Verdict: cannot be decided.**" in (tmp_path / "c.md").read_text()
 
 
 # --- the Snakemake adapter -----------------------------------------------------------------------

@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 sys.path.insert(0, str(ROOT / "src"))
 from sphtank.study import cases as study_cases  # noqa: E402
-from conftest import csv_blocks  # noqa: E402
+from conftest import assert_figure, csv_blocks  # noqa: E402
 
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
 STUDY_TABLES = ["table4_floating_immersion", "table5_energy_flux", "table6_fixed_vs_floating",
@@ -98,20 +98,31 @@ def smoke_tree(tmp_path_factory):
     return tree
 
 
-def test_smoke_profile_writes_every_table_and_figure_with_finite_numbers(smoke_tree):
+def test_smoke_profile_writes_every_table_and_figure(smoke_tree):
+    """The smoke profile's 1.2 s hold no steady waves, so what its tables can show is what
+    does not need them: each study table lists its study's cases beside the paper's own
+    numbers, case 1's table holds Mei & Black at every probe, the engine tables their
+    measurements, and conclusions.md says that smoke cannot judge the conclusions."""
+    from sphtank.study import table_study
+
     out = smoke_tree / "results" / "smoke"
     for fig in FIGURES:
-        p = out / "figures" / f"{fig}.png"
-        assert p.is_file() and p.stat().st_size > 1000, fig
+        assert_figure(out / "figures" / f"{fig}.png")
     for table in STUDY_TABLES:
-        csv = out / "tables" / f"{table}.csv"
-        assert csv.is_file() and (out / "tables" / f"{table}.md").is_file(), table
-        for block in csv_blocks(csv):  # case2_rmse holds two tables, one blank line apart
-            numbers = block.select_dtypes("number").to_numpy()
-            # (without the experiment, case 2's RMSE column is NaN by design; its other
-            # columns and its second table hold numbers)
-            assert numbers.size and np.isfinite(numbers).any(), table
-    assert "reproduced" in (out / "conclusions.md").read_text()
+        assert (out / "tables" / f"{table}.csv").is_file() and (out / "tables" / f"{table}.md").is_file(), table
+    members = study_cases.study_members(CONFIG["study"])
+    t4 = csv_blocks(out / "tables" / "table4_floating_immersion.csv")[0]
+    assert sorted(t4.case) == sorted(c.name for coords, c in members["immersion"] if coords["structure"] == "floating")
+    paper4 = table_study.read_table4().sort_values("d1_cm")
+    np.testing.assert_allclose(t4.sort_values("d1_cm").paper_Hr_cm.to_numpy(), paper4.Hr_cm.to_numpy())
+    fb = csv_blocks(out / "tables" / "fixed_box_pressure.csv")[0]
+    assert list(fb.probe) == [f"P{k}" for k in range(1, 10)] and (fb.theory_amplitude_Pa > 0).all()
+    sw = csv_blocks(out / "tables" / "still_water_hydrostatics.csv")[0]
+    assert np.isfinite(sw.sph).all()
+    db = csv_blocks(out / "tables" / "dam_break_front.csv")[0]
+    assert np.isfinite(db.sph_m).all() and (np.diff(db.sph_m) >= 0).all()
+    text = (out / "conclusions.md").read_text()
+    assert "cannot judge the paper's conclusions" in text and "Verdict" not in text
 
 
 def test_every_result_says_how_it_was_made(smoke_tree):

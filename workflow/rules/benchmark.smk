@@ -52,14 +52,16 @@ rule benchmark_stress:
 
 
 rule benchmark_absorption:
-    """The absorbing paddle's reflection at T = 1 s and 2 s, at the profile's dx."""
+    """The absorbing paddle's reflection at T = 1 s and 2 s, at the profile's dx but no finer
+    than 0.02 m (the T = 2 s train needs an 18 m tank and 39 s: 20 min at dx = 0.02, about
+    2.5 h at 0.01)."""
     output:
         csv="results/{profile}/benchmark/absorption.csv",
         md="results/{profile}/benchmark/absorption.md",
     params:
         solver=SOLVER_HASH,
         periods=[1.0, 2.0],
-        dx=lambda w: config["profiles"][w.profile].get("numerics", {}).get("dx", 0.02),
+        dx=lambda w: max(config["profiles"][w.profile].get("numerics", {}).get("dx", 0.02), 0.02),
     log:
         "results/{profile}/logs/benchmark_absorption.log",
     benchmark:

@@ -11,7 +11,6 @@ rule calibrate_waves:
         numerics=lambda w: config["profiles"][w.profile].get("numerics", {}),
         wavemaker=config["calibration"].get("wavemaker", {}),
         skip_profiles=config["calibration"].get("skip_profiles", []),
-        first_guess_from=config["calibration"].get("first_guess_from"),
         solver=SOLVER_HASH,
     log:
         "results/{profile}/logs/calibrate_waves/{wave}.log",

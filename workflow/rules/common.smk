@@ -56,26 +56,31 @@ def check_case_scenes(cases):
     """Validate every scene the workflow will write for this profile before any job runs, so
     that a bad value in config.yaml (a study's d1 that puts the body under the bed) or in a
     case file stops the DAG with the scene's own message instead of failing its write_case
-    after the calibrations have run.  About 20 ms a scene; SceneWarnings are left to write_case."""
+    after the calibrations have run.  About 20 ms a scene; SceneWarnings are left to write_case.
+    Returns the cases whose scene asks for snapshots (their run declares fields.nc)."""
     import types
     import warnings
 
     from sphtank.config import SceneError, load
 
-    bad = []
+    bad, snapshots = [], []
     for case in cases:
         w = types.SimpleNamespace(profile=PROFILE, case=case)
         base = case_inputs(w)["base"]
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                load(base, case_overrides(w))
+                scene = load(base, case_overrides(w))
         except SceneError as exc:
             origin = "config.yaml study" if case in STUDY_CASES else base
             bad.append(f"{case} (from {origin}, profile {PROFILE}): {exc}")
+            continue
+        if scene.output.snapshot_times:
+            snapshots.append(case)
     if bad:
         raise ValueError(f"{len(bad)} case(s) of the workflow cannot run; nothing was started:\n"
                          + "\n".join(bad))
+    return snapshots
 
 
 def case_wave(case):
@@ -196,3 +201,18 @@ def check_spread_scenes():
             load(case_inputs(w)["base"], _merge(case_overrides(w), replica_overrides(replica)))
         except SceneError as exc:
             raise ValueError(f"config spread.replicas.{replica}: {exc}") from None
+
+
+# every scene this profile will write is validated before any job runs; those that ask for
+# snapshots run under run_case_fields, which declares their fields.nc
+SNAPSHOT_CASES = check_case_scenes([*config["engine_cases"], "fixed_box", "peng2013", *STUDY_CASES])
+check_spread_scenes()
+
+
+def case_pattern(cases, exclude=False):
+    """A wildcard constraint matching exactly the given case names (or all others); the case
+    wildcard is always followed by '/' in the rules' paths."""
+    import re
+
+    names = "|".join(re.escape(c) for c in sorted(cases)) or "(?!)"
+    return f"(?!(?:{names})/)[^/]+" if exclude else f"(?:{names})"

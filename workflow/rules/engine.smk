@@ -20,6 +20,8 @@ rule run_case:
         run="results/{profile}/cases/{case}/run.nc",
     params:
         solver=SOLVER_HASH,
+    wildcard_constraints:
+        case=case_pattern(SNAPSHOT_CASES, exclude=True),
     log:
         "results/{profile}/logs/run_case/{case}.log",
     benchmark:
@@ -27,6 +29,18 @@ rule run_case:
     threads: RUN_THREADS
     script:
         "../scripts/run_case.py"
+
+
+use rule run_case as run_case_fields with:
+    output:
+        run="results/{profile}/cases/{case}/run.nc",
+        fields="results/{profile}/cases/{case}/fields.nc",
+    wildcard_constraints:
+        case=case_pattern(SNAPSHOT_CASES),
+    log:
+        "results/{profile}/logs/run_case/{case}.log",
+    benchmark:
+        "results/{profile}/benchmarks/run_case/{case}.tsv"
 
 
 rule table_dam_break_front:

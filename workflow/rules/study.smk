@@ -171,7 +171,7 @@ STUDY_FIGURES = {  # figure -> (study, the snapshot cases it reads: parameter va
 rule fig_study:
     input:
         study=lambda w: f"results/{w.profile}/studies/{STUDY_FIGURES[w.figure][0]}.nc",
-        runs=lambda w: [f"results/{w.profile}/cases/{c}/run.nc" for c in figure_snapshot_cases(w.figure)],
+        fields=lambda w: [f"results/{w.profile}/cases/{c}/fields.nc" for c in figure_snapshot_cases(w.figure)],
     output:
         "results/{profile}/figures/{figure}.png",
     params:

@@ -39,7 +39,6 @@ properties:
       base: {type: string, description: "empty-tank scene under config/cases/"}
       x_target: {type: number, exclusiveMinimum: 0, description: "x where H must match, m"}
       skip_profiles: {type: array, items: {type: string}, description: "profiles that take Biesel's stroke without a calibration run (plumbing tests)"}
-      first_guess_from: {type: string, description: "profile whose calibrated stroke is the first guess (saves runs)"}
       wavemaker: {type: object, description: "scene overrides of the calibration's paddle (wavemaker section), e.g. the structure cases' absorption"}
   calibrated_cases:
     type: object

@@ -2,16 +2,16 @@
 and, for every case, the noise spectra of its raw signals (sphtank.analysis.noise)."""
 import logging
 
-import xarray as xr
 
 from sphtank import config
 from sphtank.analysis import noise
 from sphtank.analysis.study import analyse_case, fixed_theory
 from sphtank.output import write_netcdf
+from sphtank import rules
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
+rules.start(snakemake)
 scene = config.load(snakemake.input.case)
-with xr.open_dataset(snakemake.input.run) as run:
+with rules.open_dataset(snakemake.input.run) as run:
     run = run.load()
 if snakemake.params.window is None:  # a study case: its own steady window
     ds = analyse_case(run, scene)

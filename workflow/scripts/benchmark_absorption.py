@@ -1,13 +1,12 @@
 """benchmark_absorption: the absorbing paddle's reflection (sphtank.absorption) at the profile's dx -> table."""
 import logging
 
-import numba
 
 from sphtank import absorption
 from sphtank.output import provenance
+from sphtank import rules
 
-numba.set_num_threads(min(snakemake.threads, numba.config.NUMBA_NUM_THREADS))
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
+rules.start(snakemake, threads=True)
 rows = []
 for period in snakemake.params.periods:
     rows.append(absorption.measure(period, snakemake.params.dx))

@@ -1,11 +1,11 @@
 """benchmark_accuracy: the benchmark's runs -> CSV, convergence orders, Markdown, Pareto figure."""
 import json
-import logging
 
 from sphtank.output import provenance
 from sphtank.study import accuracy_report
+from sphtank import rules
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+rules.start(snakemake)
 rows = [json.loads(open(p).read()) for p in snakemake.input]
 source = accuracy_report.source_line(rows, snakemake.wildcards.profile, provenance())
 accuracy_report.report(rows, snakemake.output.csv, snakemake.output.orders, snakemake.output.md,

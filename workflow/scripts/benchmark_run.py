@@ -6,9 +6,9 @@ import numba
 
 from sphtank import accuracy
 from sphtank.output import write_text
+from sphtank import rules
 
-numba.set_num_threads(min(snakemake.threads, numba.config.NUMBA_NUM_THREADS))
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
+rules.start(snakemake, threads=True)
 row = accuracy.measure(dict(snakemake.params.run))
 row["threads"] = numba.get_num_threads()
 logging.info(row)

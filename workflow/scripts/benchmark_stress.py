@@ -2,13 +2,12 @@
 import logging
 import tempfile
 
-import numba
 
 from sphtank import stress
 from sphtank.output import provenance
+from sphtank import rules
 
-numba.set_num_threads(min(snakemake.threads, numba.config.NUMBA_NUM_THREADS))
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
+rules.start(snakemake, threads=True)
 rows = []
 with tempfile.TemporaryDirectory() as work:
     for name in stress.scenarios():

@@ -4,29 +4,18 @@ import logging
 import shutil
 from pathlib import Path
 
-import numba
 
 from sphtank import config
 from sphtank.output import provenance, write_text
 from sphtank.theory import linear_waves
 from sphtank.calibration import calibrate, calibration_scene
+from sphtank import rules
 
-numba.set_num_threads(min(snakemake.threads, numba.config.NUMBA_NUM_THREADS))
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(asctime)s %(message)s")
+rules.start(snakemake, threads=True)
 wave = snakemake.params.wave
 scene = calibration_scene(config.read_yaml(Path(snakemake.input.base).read_text()), wave["period"],
                           wave["height"], snakemake.params.x_target, snakemake.params.numerics,
                           name=snakemake.wildcards.wave, wavemaker=snakemake.params.wavemaker)
-# First guess: the stroke a coarser profile already calibrated for this wave (config
-# calibration.first_guess_from), else Biesel's.  It only saves runs: the loop still
-# converges to within the tolerance at this profile's resolution.
-guess = snakemake.params.first_guess_from
-if guess and guess != snakemake.wildcards.profile:
-    coarse = Path("results") / guess / "calibration" / f"{snakemake.wildcards.wave}.json"
-    if coarse.exists():
-        stroke = json.loads(coarse.read_text())["stroke_m"]
-        scene = config.replace(scene, wavemaker={"stroke": stroke})
-        logging.info(f"first guess: stroke {stroke:.5f} m from {coarse}")
 work = Path(snakemake.output[0]).with_suffix("")
 if snakemake.wildcards.profile in snakemake.params.skip_profiles:
     # a plumbing profile (smoke): Biesel's stroke, no tank run, and the JSON says so

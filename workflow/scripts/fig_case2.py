@@ -3,15 +3,15 @@ sphtank.study.figures), SPH and the experiment when config/reference/peng2013 ha
 import importlib
 import logging
 
-import xarray as xr
 
 from sphtank import config
 from sphtank.analysis.case2 import read_reference
+from sphtank import rules
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+rules.start(snakemake)
 make = importlib.import_module(f"sphtank.study.figures.{snakemake.params.figure}").make
 reference = read_reference(snakemake.params.reference_dir)  # None when it holds no series.csv
 logging.info(reference.describe() if reference is not None else "experimental series not available")
-with xr.open_dataset(snakemake.input.run, engine="netcdf4") as run:
+with rules.open_dataset(snakemake.input.run) as run:
     make(run, config.load(snakemake.input.case), tuple(snakemake.params.window), snakemake.output[0],
          reference=reference)

@@ -1,15 +1,15 @@
 """table_case2_rmse: case 2 RMSE against the experiment (Table 2 form) -> CSV + Markdown."""
 import logging
 
-import xarray as xr
 
 from sphtank import config
 from sphtank.analysis.case2 import read_reference
 from sphtank.study.table_case2 import write
+from sphtank import rules
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+rules.start(snakemake)
 reference = read_reference(snakemake.params.reference_dir)  # None when it holds no series.csv
 logging.info(reference.describe() if reference is not None else "experimental series not available")
-with xr.open_dataset(snakemake.input.run, engine="netcdf4") as run:
+with rules.open_dataset(snakemake.input.run) as run:
     write(run, config.load(snakemake.input.case), reference, tuple(snakemake.params.window),
           snakemake.output.csv, snakemake.output.md)

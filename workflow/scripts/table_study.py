@@ -2,21 +2,21 @@
 Markdown, or conclusions.md, from the study datasets results/<profile>/studies/*.nc."""
 import logging
 
-import xarray as xr
 
 from sphtank.study import table_study
+from sphtank import rules
 
 NEEDS = {"table4": ("immersion",), "table5": ("immersion",), "table6": ("immersion",),
          "table_length": ("length",), "table_density": ("density",),
          "conclusions": ("immersion", "length", "density")}
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+rules.start(snakemake)
 table = snakemake.params.table
 studies = []
 for name in NEEDS[table]:
     path = getattr(snakemake.input, name)
     logging.info("%s: reading %s", table, path)
-    ds = xr.open_dataset(path)
+    ds = rules.open_dataset(path)
     studies.append(ds.load())
     ds.close()
 if table == "conclusions":

@@ -6,8 +6,9 @@ import math
 
 from sphtank import config
 from sphtank.output import write_text
+from sphtank import rules
 
-logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+rules.start(snakemake)
 overrides = dict(snakemake.params.overrides)
 if "calibration" in snakemake.input.keys():
     cal = json.loads(open(snakemake.input.calibration).read())

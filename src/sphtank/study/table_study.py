@@ -802,6 +802,10 @@ def conclusions(immersion, length, density, md_path, spread=None):
         ln[["relative_length", "body_length_m", "wave_period_s", "Hr_cm", "Ht1_cm"]],
         dn[["density_kg_m3", "Ht1_cm", "sway_range_m", "roll_range_rad", "sway_max_m", "roll_max_rad"]],
     )
+    ours = pd.concat([t4[["sph_Hr_cm", "sph_Ht1_cm"]], fx[["sph_Hr_cm", "sph_Ht1_cm"]],
+                      ln[["Hr_cm", "Ht1_cm"]].set_axis(["sph_Hr_cm", "sph_Ht1_cm"], axis=1)])
+    if all(c.verdict == UNDECIDED for c in checks) and not np.isfinite(ours.to_numpy(dtype=float)).any():
+        return _not_judged(immersion, length, density, md_path)
     study_members = (study_cases(_floating(immersion)), study_cases(immersion.sel(structure="fixed")),
                      study_cases(length), study_cases(density))
     spreads = [part_spreads(c, spread, cases) for c, cases in zip(checks, study_members)]
@@ -868,7 +872,40 @@ def conclusions(immersion, length, density, md_path, spread=None):
     return summary
 
 
-__all__ = ["Check", "REPRODUCED", "NOT_REPRODUCED", "UNDECIDED", "read_table3", "read_table4",
+NOT_JUDGED = "not judged"
+
+
+def _not_judged(immersion, length, density, md_path):
+    """conclusions.md of a profile whose runs hold no steady waves at the gauges (the smoke
+    profile): it says so instead of printing verdicts."""
+    profile = immersion.attrs.get("profile", "?")
+    duration = _run_duration(immersion)
+    text = ("# The paper's conclusions, tested on this reproduction\n\n"
+            + "\n\n".join(f"_{study_source_line(ds)}_" for ds in (immersion, length, density)) + "\n\n"
+            f"The {profile} profile cannot judge the paper's conclusions: its runs"
+            + (f" ({duration:g} s)" if np.isfinite(duration) else "")
+            + " end before steady waves reach the gauges, so every reflected and transmitted height "
+            "the tests need is missing. It tests the workflow's plumbing; run the quick or the paper "
+            "profile to test the conclusions.\n")
+    write_text(text, md_path)
+    summary = pd.DataFrame({"conclusion": [1, 2, 3, 4], "statement": STATEMENTS, "test": TESTS,
+                            "verdict": [NOT_JUDGED] * 4})
+    summary.attrs["source"] = "; ".join(study_source_line(ds) for ds in (immersion, length, density))
+    return summary
+
+
+def _run_duration(ds) -> float:
+    """The simulated duration of a study's runs from their scene YAML (NaN when unknown)."""
+    import yaml
+
+    try:
+        text = str(np.atleast_1d(ds["run_scene_yaml"].values).ravel()[0])
+        return float(yaml.safe_load(text)["run"]["duration"])
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError):
+        return float("nan")
+
+
+__all__ = ["Check", "REPRODUCED", "NOT_REPRODUCED", "UNDECIDED", "NOT_JUDGED", "read_table3", "read_table4",
            "read_table5", "read_table6", "table6_long", "paper_floating_mismatch", "study_source_line",
            "study_provenance",
            "spacing_warnings", "table4", "table5", "table6", "table_length", "table_density",
