@@ -53,9 +53,13 @@ def open_dataset(path, **kwargs):
     import xarray as xr
 
     try:
-        return xr.open_dataset(path, engine="netcdf4", **kwargs)
+        ds = xr.open_dataset(path, engine="netcdf4", **kwargs)
     except (OSError, ValueError, RuntimeError, KeyError) as exc:
         raise broken_input(path, exc) from None
+    if producer(path) in ("run_case", "run_replica") and ("time" not in ds.variables or "status" not in ds.attrs):
+        ds.close()
+        raise broken_input(path, ValueError("no time axis or run status: not a run written by sphtank"))
+    return ds
 
 
 def start(smk, threads=False):

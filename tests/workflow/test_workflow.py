@@ -75,7 +75,7 @@ def test_paper_profile_dag_holds_every_case_table_and_figure():
         for replica in CONFIG["spread"]["replicas"]:
             assert f"results/paper/spread/{case}/{replica}/analysis.nc" in outputs, (case, replica)
     # a case two studies share runs once
-    runs = [o for r, o in jobs if r == "run_case"]
+    runs = [o for r, o in jobs if r in ("run_case", "run_case_fields") and o.endswith("run.nc")]
     assert len(runs) == len(set(runs))
 
 
@@ -86,13 +86,18 @@ def test_a_case_the_studies_share_is_one_case():
     assert shared == {"study_lf0.63_T1.0_d1_10cm_rho700_floating"}
 
 
+def _copy_tree(tree):
+    """The workflow's files (the top-level profiles link copied as the folder it points to)."""
+    for name in ("Snakefile", "config", "workflow", "src", "profiles"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, tree / name)
+
+
 @pytest.fixture(scope="module")
 def smoke_tree(tmp_path_factory):
     """A copy of the workflow with the smoke profile run end to end in it."""
     tree = tmp_path_factory.mktemp("workflow")
-    for name in ("Snakefile", "config", "workflow", "src"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, tree / name)
+    _copy_tree(tree)
     r = snakemake("--cores", "2", "--config", "profile=smoke", cwd=tree, timeout=1200)
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-4000:]
     return tree
@@ -163,7 +168,7 @@ def test_a_damping_zone_edit_reruns_the_cases_it_touches_and_nothing_else(smoke_
     edited.write_text(yaml.safe_dump(cfg, sort_keys=False))  # Snakemake compares params by their repr
     jobs = planned_jobs("--configfile", str(edited), "--config", "profile=smoke", cwd=smoke_tree)
     ran = {r for r, _ in jobs}
-    runs = [o for r, o in jobs if r == "run_case"]
+    runs = [o for r, o in jobs if r in ("run_case", "run_case_fields") and o.endswith("run.nc")]
     assert runs and all("/cases/study_" in o for o in runs)
     assert len(runs) == 20
     assert "calibrate_waves" not in ran
@@ -234,3 +239,75 @@ def test_report_of_the_smoke_run_is_written(smoke_tree):
     r = snakemake("--report", "report.html", "--config", "profile=smoke", cwd=smoke_tree, timeout=300)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     assert (smoke_tree / "report.html").stat().st_size > 10000
+
+
+def test_a_plain_snakemake_loads_the_default_profile_and_reruns_an_interrupted_job(tmp_path):
+    """`snakemake` with no --cores: the default profile (workflow/profiles/default, reached
+    through the top-level profiles link) gives the cores and rerun-incomplete.  Snakemake is
+    killed (SIGKILL) while a run_case job runs; the job stops with it (no orphan writing into
+    results/), and after `snakemake --unlock` the same command finishes the case."""
+    import signal
+    import time
+
+    _copy_tree(tmp_path)
+    target = "results/smoke/cases/still_water/run.nc"
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
+    proc = subprocess.Popen(SNAKEMAKE + [target, "--config", "profile=smoke"], cwd=tmp_path, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    log = tmp_path / "results" / "smoke" / "logs" / "run_case" / "still_water.log"
+    t0 = time.time()
+    while not log.exists() and time.time() - t0 < 300 and proc.poll() is None:
+        time.sleep(0.2)
+    assert log.exists(), "run_case never started"
+    time.sleep(1.0)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    t0 = time.time()
+    while time.time() - t0 < 30:  # the job follows its Snakemake within a few seconds
+        alive = subprocess.run(["pgrep", "-f", f"{tmp_path}.*run_case"], capture_output=True, text=True).stdout
+        if not alive.strip():
+            break
+        time.sleep(0.5)
+    assert not alive.strip(), f"an orphaned run_case job is still running: {alive}"
+    assert not (tmp_path / target).exists()
+    # a killed Snakemake leaves its lock (Ctrl-C does not): --unlock, then the same command
+    unlock = subprocess.run(SNAKEMAKE + ["--unlock", "--config", "profile=smoke"], cwd=tmp_path, env=env,
+                            capture_output=True, text=True, timeout=300)
+    assert unlock.returncode == 0, unlock.stderr[-2000:]
+    r = subprocess.run(SNAKEMAKE + [target, "--config", "profile=smoke"], cwd=tmp_path, env=env,
+                       capture_output=True, text=True, timeout=600)
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-3000:]
+    assert "Using workflow specific profile profiles/default" in out
+    assert (tmp_path / target).exists()
+
+
+def test_a_truncated_input_names_the_rule_that_rebuilds_it_and_the_log_holds_the_traceback(tmp_path):
+    import runpy
+    import types
+
+    import xarray as xr
+
+    run = tmp_path / "results" / "quick" / "cases" / "fixed_box" / "run.nc"
+    run.parent.mkdir(parents=True)
+    xr.Dataset({"a": ("time", np.arange(1000.0))}).to_netcdf(run, engine="netcdf4")
+    run.write_bytes(run.read_bytes()[:2000])  # truncated: a disk that filled, a copy cut short
+    logfile = tmp_path / "table.log"
+    smk = types.SimpleNamespace(input=types.SimpleNamespace(run=str(run), case=str(ROOT / "config" / "cases" / "fixed_box.yaml")),
+                                output=types.SimpleNamespace(csv=str(tmp_path / "t.csv"), md=str(tmp_path / "t.md")),
+                                params=types.SimpleNamespace(window=[8.0, 20.0], face_gauges=[], face_decay=0.0),
+                                log=[str(logfile)], threads=1)
+    with pytest.raises(RuntimeError, match=r"run.nc cannot be read .*output of rule run_case: delete it and run "
+                                           r"snakemake again"):
+        runpy.run_path(str(ROOT / "workflow" / "scripts" / "table_fixed_box_pressure.py"), init_globals={"snakemake": smk})
+
+
+def test_an_uncaught_error_in_a_rule_script_lands_in_its_log(tmp_path):
+    code = ("from sphtank import rules\nimport types\n"
+            f"rules.start(types.SimpleNamespace(log=[{str(tmp_path / 'job.log')!r}], threads=1))\n"
+            "raise ValueError('what went wrong')\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       env=dict(os.environ, PYTHONPATH=str(ROOT / "src")))
+    assert r.returncode != 0
+    text = (tmp_path / "job.log").read_text()
+    assert "Traceback" in text and "ValueError: what went wrong" in text
