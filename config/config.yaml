@@ -46,8 +46,10 @@ calibration:
   x_target: 2.95     # m: the body's centroid in case 2 (NOTES.md); assumed for the study too
                      # (a wave's own x_target replaces it)
   skip_profiles: [smoke]    # smoke: Biesel's stroke, no calibration runs (a plumbing test)
-  wavemaker:                # the paddle of the structure cases, which absorb: calibrated as they run
-    absorption: {enabled: true}
+  overrides:                # the calibration's scene as the structure cases run: their absorbing
+    wavemaker:              # paddle and their time-stepping scheme (config/cases/peng2013.yaml)
+      absorption: {enabled: true}
+    numerics: {integrator: symplectic}
 
 # structure cases whose paddle stroke comes from a calibration: case -> wave above
 calibrated_cases:

@@ -14,7 +14,7 @@ numerics:
   sound_speed_coefficient: 10
   alpha: 0.01
   cfl: 0.2
-  integrator: verlet
+  integrator: symplectic  # as cases 2 and the study, whose waves share the calibration's numerics
   density_diffusion: 0.1  # ASSUMPTION, not in the paper (delta-SPH): at dx = 0.02 it turns the
                           # box-bottom pressure noise of +-2000 Pa into a +-400 Pa acoustic ringing
                           # and brings probe 6 from 1.24 to 0.99 of Mei & Black (README)

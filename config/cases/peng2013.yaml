@@ -15,7 +15,9 @@ numerics:
   sound_speed_coefficient: 10
   alpha: 0.01
   cfl: 0.2
-  integrator: verlet
+  integrator: symplectic  # the moored body rings on its stiff lines and Verlet (7.4-7.5) feeds the
+                          # ringing: 72-77 N/m of tension noise in 2 of 3 runs at dx = 0.02, 5 N/m with this
+                          # (docs/method.md 7; tests/unit/test_body_integration.py)
 wavemaker:
   type: piston
   x: 0.2           # m (paper)

@@ -16,7 +16,8 @@ numerics:
   sound_speed_coefficient: 10
   alpha: 0.01
   cfl: 0.2
-  integrator: verlet
+  integrator: symplectic  # as case 2: Verlet feeds the moored body's ringing on its lines; the study's
+                          # fixed bodies run the same scheme so that Table 6 compares like with like
 wavemaker:
   type: piston
   x: 0.2           # m (as in case 2)

@@ -102,13 +102,13 @@ def calibrate(scene, x_target, tolerance=0.02, max_runs=4, out_dir=None):
     return result
 
 
-def calibration_scene(base_doc, period, height, x_target, numerics=None, name=None, wavemaker=None):
+def calibration_scene(base_doc, period, height, x_target, numerics=None, name=None, overrides=None):
     """The empty tank for a wave (T in s, H in m) from a base scene document: a tank long
     enough for x_target + one wavelength of water + a damping zone of 1.5 L (to the cm,
     lengthened to a whole number of particle spacings of water behind the paddle), a
-    duration that holds six steady periods at x_target, the profile's numerics and the
-    paddle overrides `wavemaker` (the structure cases' absorption)."""
-    doc = config.merge(base_doc, {"numerics": numerics or {}, "wavemaker": wavemaker or {}})
+    duration that holds six steady periods at x_target, the scene `overrides` (the structure
+    cases' absorbing paddle and integrator) and then the profile's numerics."""
+    doc = config.merge(config.merge(base_doc, overrides or {}), {"numerics": numerics or {}})
     depth = doc["water"]["depth"]
     L = float(linear_waves.wavelength(period, depth))
     length = round(max(doc["tank"]["length"], x_target + 2.5 * L), 2)

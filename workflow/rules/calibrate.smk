@@ -9,7 +9,7 @@ rule calibrate_waves:
         wave=lambda w: config["waves"][w.wave],
         x_target=lambda w: config["waves"][w.wave].get("x_target", config["calibration"]["x_target"]),
         numerics=lambda w: config["profiles"][w.profile].get("numerics", {}),
-        wavemaker=config["calibration"].get("wavemaker", {}),
+        overrides=config["calibration"].get("overrides", {}),
         skip_profiles=config["calibration"].get("skip_profiles", []),
         solver=SOLVER_HASH,
     log:

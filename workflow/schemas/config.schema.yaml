@@ -39,7 +39,7 @@ properties:
       base: {type: string, description: "empty-tank scene under config/cases/"}
       x_target: {type: number, exclusiveMinimum: 0, description: "x where H must match, m"}
       skip_profiles: {type: array, items: {type: string}, description: "profiles that take Biesel's stroke without a calibration run (plumbing tests)"}
-      wavemaker: {type: object, description: "scene overrides of the calibration's paddle (wavemaker section), e.g. the structure cases' absorption"}
+      overrides: {type: object, description: "scene overrides of the calibration's empty tank (before the profile's), e.g. the structure cases' absorbing paddle and integrator"}
   calibrated_cases:
     type: object
     description: structure case -> wave of `waves` whose calibrated stroke its paddle uses

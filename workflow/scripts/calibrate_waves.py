@@ -15,7 +15,7 @@ rules.start(snakemake, threads=True)
 wave = snakemake.params.wave
 scene = calibration_scene(config.read_yaml(Path(snakemake.input.base).read_text()), wave["period"],
                           wave["height"], snakemake.params.x_target, snakemake.params.numerics,
-                          name=snakemake.wildcards.wave, wavemaker=snakemake.params.wavemaker)
+                          name=snakemake.wildcards.wave, overrides=snakemake.params.overrides)
 work = Path(snakemake.output[0]).with_suffix("")
 if snakemake.wildcards.profile in snakemake.params.skip_profiles:
     # a plumbing profile (smoke): Biesel's stroke, no tank run, and the JSON says so
