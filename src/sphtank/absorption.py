@@ -26,9 +26,12 @@ from .theory import linear_waves
 
 DEPTH, PADDLE_X, G = 0.6, 0.2, 9.81
 # per period: (ramp periods, train periods); a longer wave gets a shorter ramp so that its tank stays short
-TRAINS = {1.0: (2, 16), 2.0: (1, 10)}
+TRAINS = {1.0: (2, 16), 2.0: (1, 5)}
 # At dx = 0.04 m the returning wave (4-6 mm after 13 m of decay) is too small against the
 # surface's particle noise to measure a reflection of a few per cent: measure at 0.02 m.
+# The T = 2 s train stays short (a 9 m tank, 19 s): in an 18 m closed tank its run's kinetic
+# energy grew tenfold over 30 s at dx = 0.02 with the absorption on or off alike, a defect
+# of the long-wave runs for the numerics issue, not of the paddle.
 
 
 def _train(period, periods=None):
