@@ -19,6 +19,5 @@ if snakemake.params.window is None:  # a study case: its own steady window
         ds.attrs["theory_K_R"], ds.attrs["theory_K_T"] = fixed_theory(scene)
     logging.info({k: float(ds[k]) for k in ("incident_height", "reflected_height", "transmitted_height_1", "ct1")})
 else:
-    window = (snakemake.params.window[0], min(snakemake.params.window[1], float(run.time[-1])))
-    ds = noise.analyse(run, scene.wavemaker.wave_period, scene.water.depth, window)
+    ds = noise.analyse(run, scene.wavemaker.wave_period, scene.water.depth, tuple(snakemake.params.window))
 write_netcdf(ds, snakemake.output[0])

@@ -168,7 +168,21 @@ def analyse(run: xr.Dataset, period: float, depth: float, window) -> xr.Dataset:
     as attributes: the analysis.nc of a case that is not a study case."""
     from ..output import git_commit, run_provenance
 
-    out = spectra(run, period, depth, window)
+    t = run.time.values
+    end = float(t[-1])
+    window = (float(window[0]), min(float(window[1]), end))
+    note = ""
+    if window[1] - window[0] < period - 1e-9:  # a short run (the smoke profile): its last period
+        window = (max(float(t[0]), end - period), end)
+        note = (f"the run ends at {end:g} s, before the window's start plus one period: "
+                f"the spectra are of its last period, {window[0]:g}-{window[1]:g} s")
+    if window[1] - window[0] < period - 1e-9:
+        out = xr.Dataset()
+        note = f"the run ({end:g} s) is shorter than one wave period: no spectra"
+    else:
+        out = spectra(run, period, depth, window)
+    if note:
+        out.attrs["note"] = note
     out.attrs.update({k: run.attrs[k] for k in ("case", "dx_m") if k in run.attrs})
     out.attrs.update(run_provenance(run.attrs))
     commit, dirty = git_commit()

@@ -68,6 +68,16 @@ def steady_window(scene):
     return t0, t1
 
 
+def holds_steady_waves(scene) -> bool:
+    """Whether the run reaches one whole steady period at every gauge (steady_times); the
+    smoke profile's runs do not, and their analysis window is only their last period."""
+    wm = scene.wavemaker
+    body = scene.bodies[0]
+    t_s = steady_times(wm.x, body.center[0] - 0.5 * body.width, [g.x for g in scene.gauges],
+                       wm.wave_period, scene.water.depth, wm.ramp_periods)
+    return scene.run.duration - float(t_s.max()) >= wm.wave_period - 1e-9
+
+
 def _gauge(run, name):
     return run.elevation.sel(gauge=name).values
 
@@ -201,6 +211,8 @@ def analyse_case(run, scene, wave_height=None, window=None):
         "body_length_represented": (x1 - x0, m, "length of the outline the particles represent"),
         "window_start": (window[0], "s", "start of the steady analysis window"),
         "window_end": (window[1], "s", "end of the steady analysis window"),
+        "steady": (float(holds_steady_waves(scene)), one, "1 when the run holds a steady period at every "
+                   "gauge; 0 when it ends sooner (the window is then its last period)"),
     }
     ds = xr.Dataset(coords={"line": list(LINES)})
     for k, (v, unit, long_name) in scalars.items():
@@ -235,6 +247,8 @@ def _short_record(run, scene, H, window):
     for k in _SCALARS:
         ds[k] = xr.DataArray(nan)
     ds["window_start"], ds["window_end"] = xr.DataArray(float(window[0])), xr.DataArray(float(window[1]))
+    ds["steady"] = xr.DataArray(0.0, attrs={"units": "1", "long_name": "1 when the run holds a steady period at "
+                                            "every gauge"})
     for k in TENSION_STATISTICS:
         ds[k] = xr.DataArray(np.full(len(LINES), nan), dims="line")
     ds["spacing_warning"] = xr.DataArray("")

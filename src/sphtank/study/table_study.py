@@ -804,7 +804,9 @@ def conclusions(immersion, length, density, md_path, spread=None):
     )
     ours = pd.concat([t4[["sph_Hr_cm", "sph_Ht1_cm"]], fx[["sph_Hr_cm", "sph_Ht1_cm"]],
                       ln[["Hr_cm", "Ht1_cm"]].set_axis(["sph_Hr_cm", "sph_Ht1_cm"], axis=1)])
-    if all(c.verdict == UNDECIDED for c in checks) and not np.isfinite(ours.to_numpy(dtype=float)).any():
+    unsteady = all("steady" in ds and not np.nanmax(np.asarray(ds["steady"].values, dtype=float)) > 0
+                   for ds in (immersion, length, density))
+    if unsteady or (all(c.verdict == UNDECIDED for c in checks) and not np.isfinite(ours.to_numpy(dtype=float)).any()):
         return _not_judged(immersion, length, density, md_path)
     study_members = (study_cases(_floating(immersion)), study_cases(immersion.sel(structure="fixed")),
                      study_cases(length), study_cases(density))
