@@ -3,7 +3,7 @@
 #   snakemake --cores 2 --config profile=quick   # dx = 0.02 m
 import yaml
 from snakemake.utils import validate
-from sphtank.config import schema_errors
+from sphtank.scenes import schema_errors
 
 configfile: "config/config.yaml"
 # each bad value named by its key (Snakemake's own message names neither), then the defaults

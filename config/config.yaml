@@ -73,7 +73,7 @@ fixed_box:
 case2:
   window: [8.0, 20.0]
 
-# Run time against error (`snakemake --cores 2 benchmark`, sphtank.accuracy): per profile,
+# Run time against error (`snakemake --cores 2 benchmark`, sphtank.benchmarks.accuracy): per profile,
 # every metric (hydrostatic, waves at 2 L and 4 L, case-1 probes, heave decay) at each dx
 # with the defaults, one numerical change at a time (integrators, c0 = 20 sqrt(g d), the
 # boundary corrections) at the dx of vary_at, and a short hydrostatic run at short_dx.
@@ -110,7 +110,7 @@ spread:
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
 
 # The parameter study (paper Sec. 5, NOTES.md).  Every case is generated from these lists
-# (sphtank.study.cases); a case two studies share (lf 0.63 m, T 1.0 s, d1 10 cm, 700 kg/m3,
+# (sphtank.reproduction.cases); a case two studies share (lf 0.63 m, T 1.0 s, d1 10 cm, 700 kg/m3,
 # floating) runs once.  Lengths in m, periods in s, densities in kg/m3.
 study:
   base: study_body          # config/cases/study_body.yaml

@@ -10,7 +10,7 @@ REFERENCE = ROOT / "config" / "reference"
 
 
 def csv_blocks(path):
-    """The tables of a CSV file written by sphtank.study: blocks separated by blank lines,
+    """The tables of a CSV file written by sphtank.reproduction: blocks separated by blank lines,
     '#' lines dropped."""
     import io
 
@@ -37,10 +37,10 @@ def assert_figure(path, min_ink=0.02, min_colours=4):
 
 @pytest.fixture
 def load_case():
-    from sphtank import config
+    from sphtank import scenes
 
     def _load(name, **overrides):
-        return config.load(CASES / f"{name}.yaml", overrides or None)
+        return scenes.load(CASES / f"{name}.yaml", overrides or None)
 
     return _load
 

@@ -2,7 +2,7 @@
 # the numerics and the wave every study case shares.  The workflow fills in, per case,
 # the body (length, immersion d1, density, floating or fixed), its lines, the gauges
 # (which scale with L), the tank length, the damping zone and the duration
-# (sphtank.study.cases); the stroke comes from the wave calibration.
+# (sphtank.reproduction.cases); the stroke comes from the wave calibration.
 name: study_body
 description: parameter-study base scene (body, gauges, tank length and duration set per case)
 tank:

@@ -22,7 +22,7 @@ def _set_threads(n):
 
 def _overrides(pairs):
     """--set numerics.dx=0.02 --set run.duration=2 -> nested dict (values parsed as YAML)."""
-    from .config import read_yaml
+    from sphtank.scenes import read_yaml
 
     import yaml
 
@@ -74,7 +74,7 @@ def _out_dir(path) -> Path | None:
 
 
 def _load(args):
-    from .config import SceneError, load
+    from sphtank.scenes import SceneError, load
 
     try:
         return load(args.case, _overrides(args.set))
@@ -85,7 +85,7 @@ def _load(args):
 
 def _wave_line(wm, depth: float, dx: float) -> str:
     """The target wave by linear theory (method.md 8.1-8.4) against the particle spacing."""
-    from .theory import linear_waves as lw
+    from sphtank.theory import linear_waves as lw
 
     T, H = wm.wave_period, wm.wave_height
     k = float(lw.wavenumber(T, depth))
@@ -111,7 +111,7 @@ def _estimate_or_refuse(scene, force: bool):
     """Print what a run would need, before anything is allocated; refuse (exit status 2) a
     case that needs more than half this machine's memory unless force; warn of a run of
     more than 5 million steps, naming what sets its time step."""
-    from .scene import estimate
+    from sphtank.scenes.lattice import estimate
 
     e = estimate(scene)
     mem = _machine_memory()
@@ -132,7 +132,7 @@ def _estimate_or_refuse(scene, force: bool):
 
 def cmd_check(args):
     """Validate a scene and print what a run would cost."""
-    from .model import Model
+    from sphtank.solver.model import Model
 
     scene = _load(args)
     _estimate_or_refuse(scene, args.force)
@@ -189,7 +189,7 @@ def cmd_check(args):
 def _previous_run(out: Path) -> tuple[str, str]:
     """What an output directory holds: ('finished', status), ('interrupted', where), or
     ('', '') for nothing of a run."""
-    from .checkpoint import NAME
+    from sphtank.simulation.checkpoint import NAME
 
     run = out / "run.nc"
     if run.exists():
@@ -209,15 +209,15 @@ def _previous_run(out: Path) -> tuple[str, str]:
 
 def _clear_run(out: Path):
     """Remove a previous run's outputs and checkpoint from out (run.log is kept)."""
-    from .checkpoint import NAME
+    from sphtank.simulation.checkpoint import NAME
 
     for name in ("run.nc", "fields.nc", "run.partial.nc", "fields.partial.nc", NAME, "checkpoint.pkl"):
         (out / name).unlink(missing_ok=True)
 
 
 def cmd_run(args):
-    from .checkpoint import CheckpointError
-    from .simulation import InstabilityError, Interrupted, Progress, from_scene
+    from sphtank.simulation.checkpoint import CheckpointError
+    from sphtank.simulation import InstabilityError, Interrupted, Progress, from_scene
 
     scene = _load(args)
     out = _out_dir(args.out)
@@ -260,8 +260,8 @@ def cmd_run(args):
 
 
 def cmd_calibrate(args):
-    from .calibration import calibrate
-    from .config import SceneError
+    from sphtank.simulation.calibration import calibrate
+    from sphtank.scenes import SceneError
 
     scene = _load(args)
     if _out_dir(args.out) is None:
@@ -322,13 +322,13 @@ DEFAULT_BENCH = "results/benchmark/engine.json"
 
 
 def cmd_bench(args):
-    from .bench import engine_benchmark, feature_benchmark
+    from sphtank.benchmarks.engine import engine_benchmark, feature_benchmark
 
     if args.features:
-        result = feature_benchmark(steps=args.steps, dx=0.02, repeats=args.repeats)
+        result = feature_benchmark(args.cases, steps=args.steps, dx=0.02, repeats=args.repeats)
         path = Path(args.out if args.out != DEFAULT_BENCH else "results/benchmark/features.json")
     else:
-        result = engine_benchmark(steps=args.steps, quick=args.quick, repeats=args.repeats)
+        result = engine_benchmark(args.cases, args.results, steps=args.steps, quick=args.quick, repeats=args.repeats)
         path = Path(args.out)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(result, indent=2) + "\n")
@@ -385,6 +385,9 @@ def main(argv=None):
                    help="feature cost: the case-2 tank with and without damping zone, fixed, free and "
                         "moored body (dx = 0.02) -> results/benchmark/features.json")
     p.add_argument("--out", default=DEFAULT_BENCH)
+    p.add_argument("--cases", default="config/cases", help="the base scenes (default: config/cases of the checkout)")
+    p.add_argument("--results", default="results",
+                   help="the workflow's results, whose committed runs' times the report quotes (default: results)")
     p.set_defaults(func=cmd_bench)
 
     args = parser.parse_args(argv)

@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sphtank import config, simulation
+from sphtank import scenes
+from sphtank import simulation
 from sphtank.analysis.harmonics import harmonic
 from sphtank.analysis.reflection import goda_suzuki
-from sphtank.scene import represented_bounds
+from sphtank.scenes.lattice import represented_bounds
 from sphtank.theory import linear_waves, radiation
 
 from conftest import CASES
@@ -24,7 +25,7 @@ def _box_in_waves(tmp, period, dx):
     duration = round(steady + 3 * period, 2)  # three steady periods
     zone = round(X_BODY + 0.6, 2)
     length = round(0.2 + math.ceil((zone + 0.75 * L - 0.2) / dx) * dx, 3)  # a 0.75 L damping zone, whole dx of water
-    scene = config.load(CASES / "wave_tank.yaml", {
+    scene = scenes.load(CASES / "wave_tank.yaml", {
         "tank": {"length": length}, "numerics": {"dx": dx, "density_diffusion": 0.1},
         "wavemaker": {"wave_height": round(0.02 * L, 4), "wave_period": period},
         "damping": {"x_start": zone, "length": round(length - zone, 3)},

@@ -13,9 +13,10 @@ import pytest
 import xarray as xr
 import yaml
 
-from sphtank import output, simulation
-from sphtank.checkpoint import restore, save
-from sphtank.model import Model
+from sphtank.output import netcdf as output
+from sphtank import simulation
+from sphtank.simulation.checkpoint import restore, save
+from sphtank.solver.model import Model
 
 
 def _scene_file(tmp_path, load_case, moored=False):
@@ -110,7 +111,7 @@ def test_interrupted_text_write_keeps_the_previous_file(tmp_path, monkeypatch):
 
 
 def test_damaged_checkpoint_is_reported_with_the_remedy(tmp_path, load_case):
-    from sphtank.checkpoint import CheckpointError
+    from sphtank.simulation.checkpoint import CheckpointError
 
     scene = load_case("still_water", numerics={"dx": 0.04}, run={"duration": 0.2}, output={"snapshot_times": []})
     sim = simulation.from_scene(scene, tmp_path / "a")

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from sphtank.model import Model
+from sphtank.solver.model import Model
 
 
 # (negative_pressure mode, bound on the mean |error|, bound on every point)

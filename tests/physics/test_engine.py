@@ -5,14 +5,15 @@ import pytest
 import xarray as xr
 from scipy.spatial import cKDTree
 
-from sphtank import config, simulation
-from sphtank.kernels.rates import count_pairs
-from sphtank.model import Model
+from sphtank import scenes
+from sphtank import simulation
+from sphtank.solver.kernels.rates import count_pairs
+from sphtank.solver.model import Model
 
 
 def _scene(load_case, **over):
     base = {"numerics": {"dx": 0.04}, "output": {"snapshot_times": []}}
-    return config.replace(load_case("still_water"), **config.merge(base, over))
+    return scenes.replace(load_case("still_water"), **scenes.merge(base, over))
 
 
 @pytest.mark.parametrize("cps", [1, 2])
@@ -96,10 +97,10 @@ def test_outputs_land_exactly_on_their_times(load_case, tmp_path):
 def test_fast_pair_kernel_equals_reference_loop(load_case, extras):
     """The neighbour-list kernel computes the same rates as the plain gather loop
     (to round-off), in a dam break where fluid, walls, a body and free surface all meet."""
-    from sphtank.kernels.rates import pair_rates_reference
+    from sphtank.solver.kernels.rates import pair_rates_reference
 
     xsph, ddt = extras
-    scene = config.replace(load_case("dam_break"), numerics={"dx": 0.04, "xsph_epsilon": xsph,
+    scene = scenes.replace(load_case("dam_break"), numerics={"dx": 0.04, "xsph_epsilon": xsph,
                                                              "density_diffusion": ddt},
                            output={"snapshot_times": []},
                            bodies=[{"name": "box", "center": [1.6, 0.3], "width": 0.4, "height": 0.2}])
@@ -125,9 +126,10 @@ def test_neighbour_lists_hold_exactly_the_pairs_within_the_reach(load_case, star
     """The Verlet lists (branch-free build) against a k-d tree in a developed dam break
     with a body: same neighbours, counts of moving neighbours, boundary flags and padding;
     a row too narrow for the longest list (start_width 8) is widened, not truncated."""
-    from sphtank.kernels.rates import BODY, FLUID, LIST_PAD
+    from sphtank.solver.kinds import BODY, FLUID
+    from sphtank.solver.kernels.rates import LIST_PAD
 
-    scene = config.replace(load_case("dam_break"), numerics={"dx": 0.04}, output={"snapshot_times": []},
+    scene = scenes.replace(load_case("dam_break"), numerics={"dx": 0.04}, output={"snapshot_times": []},
                            bodies=[{"name": "box", "center": [1.6, 0.3], "width": 0.4, "height": 0.2}])
     m = Model(scene)
     for _ in range(300):
@@ -155,7 +157,7 @@ def test_neighbour_lists_hold_exactly_the_pairs_within_the_reach(load_case, star
 def test_a_run_records_the_commit_it_started_from(load_case, tmp_path, monkeypatch):
     """An edit of the checkout while a case runs does not change what ran: run.nc names
     the commit (and cleanliness) of the start, not of the last write."""
-    from sphtank import output
+    from sphtank.output import netcdf as output
 
     calls = []
 

@@ -4,17 +4,17 @@ import pytest
 import xarray as xr
 
 from sphtank import simulation
-from sphtank.scene import represented_bounds
+from sphtank.scenes.lattice import represented_bounds
 
 RHO0, G, DEPTH = 1000.0, 9.81, 0.6
 
 
 @pytest.fixture(scope="module")
 def boxes(tmp_path_factory):
-    from sphtank import config
+    from sphtank import scenes
     from conftest import CASES
 
-    scene = config.load(CASES / "still_water.yaml", {
+    scene = scenes.load(CASES / "still_water.yaml", {
         "numerics": {"dx": 0.02}, "run": {"duration": 2.0}, "output": {"snapshot_times": []},
         "gauges": [{"name": "G1", "x": 1.0}, {"name": "G3", "x": 6.0}],  # G2 (3.5 m) would read through the box
         "bodies": [{"name": "piercing", "center": [3.5, 0.6], "width": 0.63, "height": 0.15},
@@ -60,7 +60,7 @@ def test_still_water_exerts_no_net_horizontal_force_or_moment(boxes, k):
 
 def test_no_fluid_inside_a_body(boxes):
     scene, _ = boxes
-    from sphtank.scene import build
+    from sphtank.solver.fill import build
 
     p = build(scene)
     for k in range(len(scene.bodies)):
@@ -71,19 +71,19 @@ def test_no_fluid_inside_a_body(boxes):
 
 
 def test_body_inputs_are_checked(load_case):
-    from sphtank import config
+    from sphtank import scenes
 
-    with pytest.raises(config.SceneError, match=r"bodies\[0\] \(b\).*under or on the bed"):
+    with pytest.raises(scenes.SceneError, match=r"bodies\[0\] \(b\).*under or on the bed"):
         load_case("still_water", bodies=[{"name": "b", "center": [3.0, 0.05], "width": 0.4, "height": 0.15}])
     # the value as the user wrote it, not a float's round-off tail (0.040000000000000036)
-    with pytest.raises(config.SceneError, match=r"width = 0\.04: narrower than three particle spacings "
+    with pytest.raises(scenes.SceneError, match=r"width = 0\.04: narrower than three particle spacings "
                                                 r"\(must be >= 0\.06 at numerics\.dx = 0\.02\)"):
         load_case("still_water", bodies=[{"name": "b", "center": [3.0, 0.4], "width": 0.04, "height": 0.15}])
     # exactly three spacings is allowed (the outline's coordinates carry round-off)
     assert load_case("still_water", bodies=[{"name": "b", "center": [2.23, 0.4], "width": 0.06,
                                              "height": 0.15}]).bodies[0].width == pytest.approx(0.06)
-    with pytest.raises(config.SceneError, match=r"bodies\[1\] \(c\): overlaps bodies\[0\] \(b\)"):
+    with pytest.raises(scenes.SceneError, match=r"bodies\[1\] \(c\): overlaps bodies\[0\] \(b\)"):
         load_case("still_water", bodies=[{"name": "b", "center": [3.0, 0.4], "width": 0.4, "height": 0.15},
                                          {"name": "c", "center": [3.2, 0.45], "width": 0.4, "height": 0.15}])
-    with pytest.raises(config.SceneError, match="inside the damping zone"):
+    with pytest.raises(scenes.SceneError, match="inside the damping zone"):
         load_case("wave_tank", bodies=[{"name": "b", "center": [4.8, 0.6], "width": 0.4, "height": 0.15}])

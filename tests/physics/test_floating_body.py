@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sphtank import config, simulation
-from sphtank.kernels.eos import hydrostatic_density
-from sphtank.scene import represented_bounds
+from sphtank import scenes
+from sphtank import simulation
+from sphtank.theory.eos import hydrostatic_density
+from sphtank.scenes.lattice import represented_bounds
 from sphtank.theory import radiation
 
 from conftest import CASES
@@ -17,7 +18,7 @@ RHO0, G, DEPTH, DX = 1000.0, 9.81, 0.6, 0.02
 
 
 def _run(tmp, length, duration, bodies, moorings=(), numerics=None, every=0.02):
-    scene = config.load(CASES / "still_water.yaml", {
+    scene = scenes.load(CASES / "still_water.yaml", {
         "tank": {"length": length}, "numerics": {"dx": DX, **(numerics or {})},
         "run": {"duration": duration}, "output": {"snapshot_times": [], "every": every},
         "probes": [], "gauges": [], "bodies": list(bodies), "moorings": list(moorings)})
@@ -52,7 +53,7 @@ def test_free_box_stays_upright(floating):
 
 def test_moored_submerged_box_holds_still(tmp_path):
     # case 2's body and lines (peng2013.yaml) in still water; delta-SPH 0.1 as in that case
-    doc = config.load(CASES / "peng2013.yaml").raw
+    doc = scenes.load(CASES / "peng2013.yaml").raw
     scene, run = _run(tmp_path, 6.0, 5.0, doc["bodies"], doc["moorings"], {"density_diffusion": 0.1})
     moved = np.hypot(run.sway.isel(body=0), run.heave.isel(body=0))
     assert float(moved.max()) < 1e-3  # m; measured 0.2 mm

@@ -1,4 +1,4 @@
-"""The absorbing piston in SPH (sphtank.absorption, docs/method.md 8.13-8.17): an 8-period
+"""The absorbing piston in SPH (sphtank.benchmarks.absorption, docs/method.md 8.13-8.17): an 8-period
 train of T = 1 s sent to the end wall of a 3.6 m tank and back, at dx = 0.02 m (about 40 s;
 at 0.04 m the returning wave is too small against the surface's particle noise to measure a
 few per cent).  The longer trains at T = 1 s and 2 s are `snakemake benchmark`'s
@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sphtank import absorption, simulation
+from sphtank.benchmarks import absorption
+from sphtank import simulation
 from sphtank.analysis.noise import high_share
 from sphtank.analysis.paddle import paddle_reflection
 

@@ -10,10 +10,10 @@ RHO0, G, DEPTH = 1000.0, 9.81, 0.6
 
 def _run_still_water(out, numerics, duration, snapshot_times):
     """The still-water case with these numerics: (scene, run.nc, fields.nc), the files as datasets."""
-    from sphtank import config
+    from sphtank import scenes
     from conftest import CASES
 
-    scene = config.load(CASES / "still_water.yaml", {"numerics": numerics, "run": {"duration": duration},
+    scene = scenes.load(CASES / "still_water.yaml", {"numerics": numerics, "run": {"duration": duration},
                                                      "output": {"snapshot_times": snapshot_times}})
     simulation.from_scene(scene, out).run()
     return (scene, xr.open_dataset(out / "run.nc", engine="netcdf4"),
@@ -152,10 +152,11 @@ def test_fluid_extent_is_the_lattice_at_t0_and_stays_within_half_dx(lattice_star
 @pytest.mark.parametrize("h_over_dx,layers", [(1.3, 2), (1.5, 2), (2.0, 3), (2.5, 4)])
 def test_wider_kernels_get_the_wall_layers_their_support_needs(h_over_dx, layers):
     # layer k lies k dx from the first fluid row; the support 2h reaches those with k dx < 2h
-    from sphtank import config, scene as scene_fill
+    from sphtank import scenes
+    from sphtank.scenes import lattice as scene_fill
     from conftest import CASES
 
-    scene = config.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.04, "h_over_dx": h_over_dx}})
+    scene = scenes.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.04, "h_over_dx": h_over_dx}})
     assert scene_fill.wall_layers(scene.numerics) == layers
     walls = scene_fill.tank_walls(scene)
     assert np.isclose(walls["y"].min(), -(layers - 0.5) * 0.04)
@@ -176,7 +177,7 @@ def test_still_water_holds_with_a_wide_kernel(tmp_path, h_over_dx):
 
 
 def test_relaxation_holds_the_paddle_and_a_moored_body(load_case):
-    from sphtank.model import Model
+    from sphtank.solver.model import Model
 
     scene = load_case("peng2013", numerics={"dx": 0.04, "relaxation_time": 0.3})
     m = Model(scene)
@@ -195,7 +196,7 @@ def test_relaxation_holds_the_paddle_and_a_moored_body(load_case):
 
 def test_workflow_table_finds_the_case_within_every_bound(still_water, tmp_path):
     # tables/still_water_hydrostatics (analysis.still_water) on the case as configured
-    from sphtank.study.tables import still_water_checks
+    from sphtank.reproduction.tables import still_water_checks
 
     scene, run, _ = still_water
     table = still_water_checks(run, scene, tmp_path / "t.csv", tmp_path / "t.md")

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sphtank import config, simulation
+from sphtank import scenes
+from sphtank import simulation
 from sphtank.analysis.harmonics import harmonic
 from sphtank.theory import linear_waves
 
@@ -25,7 +26,7 @@ def _run(tmp_path_factory, name, duration=DURATION, **over):
     from conftest import CASES
 
     base = {"run": {"duration": duration}, "output": {"snapshot_times": [duration]}}
-    scene = config.load(CASES / "wave_tank.yaml", config.merge(base, over))
+    scene = scenes.load(CASES / "wave_tank.yaml", scenes.merge(base, over))
     out = tmp_path_factory.mktemp(name)
     simulation.from_scene(scene, out).run()
     return (scene, xr.open_dataset(out / "run.nc", engine="netcdf4"),
@@ -45,7 +46,7 @@ def flap(tmp_path_factory):
 @pytest.fixture(scope="module")
 def from_file(tmp_path_factory):
     """The Biesel piston motion (first order, with its ramp) written as a laboratory log."""
-    from sphtank.wavemaker import Piston
+    from sphtank.solver.wavemakers import Piston
 
     motion = Piston.for_wave(H, T, D, 9.81, ramp_periods=2.0, second_order=False)
     t = np.arange(0.0, DURATION + 0.5, 0.01)
@@ -101,13 +102,13 @@ def test_motion_file_errors_name_the_problem(tmp_path):
 
     bad = tmp_path / "bad.txt"
     bad.write_text("0 0\n0.1 0.001\n0.1 0.002\n0.3 0.003\n")
-    with pytest.raises(config.SceneError, match="times must increase; row 3"):
-        config.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(bad)}})
+    with pytest.raises(scenes.SceneError, match="times must increase; row 3"):
+        scenes.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(bad)}})
     bad.write_text("0 0\n0.1 nan\n0.2 0.002\n0.3 0.003\n")
-    with pytest.raises(config.SceneError, match="row 2 holds NaN"):
-        config.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(bad)}})
-    with pytest.raises(config.SceneError, match="does not exist"):
-        config.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(tmp_path / "none.txt")}})
+    with pytest.raises(scenes.SceneError, match="row 2 holds NaN"):
+        scenes.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(bad)}})
+    with pytest.raises(scenes.SceneError, match="does not exist"):
+        scenes.load(CASES / "wave_tank.yaml", {"wavemaker": {"motion_file": str(tmp_path / "none.txt")}})
 
 
 def test_calibrated_empty_tank_meets_height_reflection_and_level(tmp_path, piston):
@@ -123,11 +124,11 @@ def test_calibrated_empty_tank_meets_height_reflection_and_level(tmp_path, pisto
     results/quick/calibration/case2.json, converged in two runs: Biesel's stroke gives
     0.86 H at 2.95 m, the wave's decay; K_R 0.02.)  About 100 s (one run)."""
     from conftest import CASES
-    from sphtank.calibration import calibrate
+    from sphtank.simulation.calibration import calibrate
 
     scene0, run0, _ = piston
     first = linear_waves.piston_stroke(H, T, D) * H / (2.0 * _fit(scene0, run0, "x2.95").amplitude[0])
-    scene = config.load(CASES / "wave_tank.yaml", {"run": {"duration": 20.0}, "output": {"every": 0.02},
+    scene = scenes.load(CASES / "wave_tank.yaml", {"run": {"duration": 20.0}, "output": {"every": 0.02},
                                                    "wavemaker": {"stroke": float(first)}})
     result = calibrate(scene, 2.95, tolerance=0.02, max_runs=4, out_dir=tmp_path)
     assert result["converged"] and abs(result["height_achieved_m"] / H - 1.0) < 0.03

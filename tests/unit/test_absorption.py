@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from sphtank.theory import linear_waves
-from sphtank.wavemaker import AbsorbingPiston, Piston, gauge_points
+from sphtank.solver.wavemakers import AbsorbingPiston, Piston, gauge_points
 
 D, G = 0.6, 9.81
 

@@ -1,13 +1,14 @@
-"""The run-time-against-error benchmark's bookkeeping (sphtank.accuracy): the run plan,
+"""The run-time-against-error benchmark's bookkeeping (sphtank.benchmarks.accuracy): the run plan,
 the Pareto front and the observed convergence order."""
 import math
 
 import numpy as np
 import pytest
 
-from sphtank import accuracy
-from sphtank.study import accuracy_report
+from sphtank.benchmarks import accuracy
+from sphtank.reproduction import accuracy_report
 from sphtank.theory import linear_waves
+from conftest import CASES
 
 
 def test_plan_varies_one_choice_at_a_time_only_where_asked():
@@ -41,10 +42,10 @@ def test_observed_order_of_a_power_law_is_its_exponent():
 
 
 def test_wave_scene_holds_both_gauges_and_steady_periods_before_the_damping_zone():
-    from sphtank.calibration import steady_window
+    from sphtank.simulation.calibration import steady_window
 
     run = accuracy.plan([0.04], [], metrics=("waves",))[0]
-    scene = accuracy.scene_for(run)
+    scene = accuracy.scene_for(run, CASES)
     x2, x4 = accuracy.wave_gauges()
     L = linear_waves.wavelength(1.0, 0.6)
     assert x2 - 0.2 == pytest.approx(2 * L) and x4 - 0.2 == pytest.approx(4 * L)
@@ -57,7 +58,7 @@ def test_hydrostatic_run_measures_the_probe_pressure_error(tmp_path):
     # dx = 0.04, 1 s: a real (coarse) run; its error is the larger probe deviation
     run = accuracy.plan([0.04], [], short_dx=None, metrics=("hydrostatic",))[0]
     run = {**run, "short": True}
-    row = accuracy.measure(run, tmp_path)
+    row = accuracy.measure(run, CASES, tmp_path)
     assert row["status"] == "finished" and row["steps"] > 0 and row["wall_s"] > 0
     assert row["error"] == max(abs(row["p_0.1_error"]), abs(row["p_0.3_error"]))
     assert row["error"] < 0.05  # hydrostatic within 5 % even at dx = 0.04 (measured 2 %)
@@ -67,7 +68,7 @@ def test_hydrostatic_run_measures_the_probe_pressure_error(tmp_path):
 def test_source_line_names_the_runs_commit_and_cpu_and_a_later_report_commit():
     rows = [{"git_commit": "a" * 40, "git_dirty": 0, "cpu": "AMD EPYC"}] * 3
     same = accuracy_report.source_line(rows, "quick", {"git_commit": "a" * 40, "git_dirty": 0})
-    assert same == "sphtank.accuracy, profile quick, 3 runs, commit aaaaaaaaaa, AMD EPYC"
+    assert same == "sphtank.benchmarks.accuracy, profile quick, 3 runs, commit aaaaaaaaaa, AMD EPYC"
     later = accuracy_report.source_line(rows + [{}], "quick", {"git_commit": "b" * 40, "git_dirty": 1})
-    assert later == ("sphtank.accuracy, profile quick, 4 runs, commits aaaaaaaaaa, unknown, AMD EPYC, unknown; "
+    assert later == ("sphtank.benchmarks.accuracy, profile quick, 4 runs, commits aaaaaaaaaa, unknown, AMD EPYC, unknown; "
                      "tables and figure at commit bbbbbbbbbb (dirty)")

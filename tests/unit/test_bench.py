@@ -1,8 +1,9 @@
-"""`sphtank bench`'s bookkeeping (sphtank.bench): which configurations it times and how
+"""`sphtank bench`'s bookkeeping (sphtank.benchmarks.engine): which configurations it times and how
 it reduces repeated timings to one row.  The timings themselves are never tested."""
 import numba
 
-from sphtank import bench
+from sphtank.benchmarks import engine as bench
+from conftest import CASES
 
 
 def _row(ms, pairs_per_s, compile_s):
@@ -31,7 +32,7 @@ def test_combined_row_is_the_median_of_the_repeats_with_their_range():
 
 
 def test_engine_configurations_are_the_engine_issue_item_9_tanks():
-    configurations = bench.engine_configurations()
+    configurations = bench.engine_configurations(CASES)
     described = [(scene.name, scene.numerics.dx, scene.numerics.h_over_dx, threads)
                  for scene, threads in configurations]
     two = min(2, numba.config.NUMBA_NUM_THREADS)

@@ -3,7 +3,7 @@ are filled and cleared as their outline says)."""
 import numpy as np
 import pytest
 
-from sphtank import config
+from sphtank import scenes
 
 BOX = {"name": "box", "center": [2.95, 0.423], "width": 0.4, "height": 0.15, "motion": "free",
        "mass": 42.0, "inertia": 0.64}
@@ -46,13 +46,13 @@ def test_bad_body_or_mooring_input_names_the_key(load_case, body, moorings, matc
     if match is None:
         _load(load_case, [body], moorings)
         return
-    with pytest.raises(config.SceneError, match=match):
+    with pytest.raises(scenes.SceneError, match=match):
         _load(load_case, [body], moorings)
 
 
 def test_polygon_body_is_filled_and_cleared_by_its_outline(load_case):
-    from sphtank import geometry
-    from sphtank.scene import build
+    from sphtank.scenes import geometry
+    from sphtank.solver.fill import build
 
     # a trapezoidal hull, 0.6 m on deck, 0.4 m at the keel, 0.12 m deep
     verts = [[-0.2, -0.06], [0.2, -0.06], [0.3, 0.06], [-0.3, 0.06]]
@@ -80,5 +80,5 @@ def test_probe_on_a_body_follows_the_represented_outline(load_case):
     s = load_case("fixed_box", numerics={"dx": 0.02})
     p7 = next(p for p in s.probes if p.name == "P7")
     assert (p7.x, p7.y) == pytest.approx((2.84, 0.52), abs=1e-9)
-    with pytest.raises(config.SceneError, match=r"probes\[0\] \(p\).body = 'hull': no such body"):
+    with pytest.raises(scenes.SceneError, match=r"probes\[0\] \(p\).body = 'hull': no such body"):
         load_case("still_water", probes=[{"name": "p", "x": 3.0, "y": 0.3, "body": "hull"}])

@@ -7,7 +7,7 @@ ringing grows from rest even in still water (1 to 19 N/m over 20 s at dx = 0.02)
 fills the tensions of a wave run; with the symplectic scheme it stays at 1-2 N/m."""
 import numpy as np
 
-from sphtank.bodies import RigidBodies
+from sphtank.solver.bodies import RigidBodies
 
 
 def _oscillator(omega):

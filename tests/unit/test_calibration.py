@@ -1,4 +1,4 @@
-"""The calibration loop (sphtank.calibration.calibrate) with the tank replaced by a wave
+"""The calibration loop (sphtank.simulation.calibration.calibrate) with the tank replaced by a wave
 whose height is a known function of the stroke: the rescaling rule, the stop on the
 tolerance, the report of a calibration that does not converge, and calibration.json.
 The physics of a real calibration is tests/physics/test_wave_tank.py."""
@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sphtank import calibration, config
+from sphtank.simulation import calibration
+from sphtank import scenes
 from sphtank.theory import linear_waves
 
 T, H, D = 1.0, 0.046, 0.6
@@ -97,14 +98,14 @@ def test_a_calibration_that_runs_out_of_runs_says_it_did_not_converge(load_case,
 
 
 def test_a_run_too_short_for_five_steady_periods_is_refused(load_case):
-    with pytest.raises(config.SceneError, match="run.duration = 8.0: too short to calibrate"):
+    with pytest.raises(scenes.SceneError, match="run.duration = 8.0: too short to calibrate"):
         calibration.calibrate(load_case("wave_tank", run={"duration": 8.0}), 2.95)
 
 
 @pytest.mark.parametrize("x_target", [0.1, 6.7])
 def test_a_target_outside_the_water_is_refused_before_any_run(load_case, x_target):
     # wave_tank: paddle at 0.2 m, end wall at 7.0 m; T = 1 s in 0.6 m: L/4 = 0.385 m
-    with pytest.raises(config.SceneError, match=rf"x_target .* = {x_target} m: .* must be > 0.2 and < 6.615"):
+    with pytest.raises(scenes.SceneError, match=rf"x_target .* = {x_target} m: .* must be > 0.2 and < 6.615"):
         calibration.calibrate(load_case("wave_tank"), x_target)
 
 

@@ -11,11 +11,11 @@ import pytest
 import xarray as xr
 
 from sphtank.analysis import case2
-from sphtank.analysis.case2 import (NO_REFERENCE, QUANTITIES, Reference, amplitude_spectrum,
-                                    read_reference, rmse_table)
+from sphtank.reproduction import paper_tables
+from sphtank.analysis.case2 import NO_REFERENCE, QUANTITIES, Reference, amplitude_spectrum, read_reference, rmse_table
 
 ROOT = Path(__file__).resolve().parents[2]
-PAPER = ROOT / "config" / "reference" / "paper" / "table2_rmse_validation.csv"
+PAPER = paper_tables.read("table2_rmse_validation")
 H, T = 0.046, 1.0
 AMPLITUDE = {"W1": 0.023, "W2": 0.021, "W3": 0.009, "W4": 0.008, "sway": 0.004, "heave": 0.002,
              "roll": 0.015, "mooring_seaward": 9.0, "mooring_leeward": 11.0}
@@ -52,7 +52,7 @@ def scene(load_case):
 @pytest.fixture(autouse=True)
 def no_git(monkeypatch):
     """The provenance line asks git for the figure's commit; the tests need no repository."""
-    import sphtank.study.style as style
+    import sphtank.reproduction.style as style
 
     monkeypatch.setattr(style, "git_commit", lambda: ("fedcba9876543210", False))
 
@@ -65,7 +65,7 @@ def test_rmse_of_offset_and_sinusoid_is_analytic(scene):
     # 1.5 Hz over the 6 s window: 9 whole periods, so mean((c + B sin)^2) = c^2 + B^2 / 2 exactly
     exp = {c: _series(c, t) + offsets[c] + sines[c] * np.sin(2 * np.pi * 1.5 * t + 0.7) for c in AMPLITUDE}
     ref = Reference(time=t, series=exp, path="synthetic.csv")
-    table, sph = rmse_table(run, scene, ref, (4.0, 10.0))
+    table, sph = rmse_table(run, scene, ref, (4.0, 10.0), PAPER)
     assert table.attrs["window"] == (4.0, 10.0)
     for _, row in table.iterrows():
         column, _, unit, per_H = QUANTITIES[row.quantity]
@@ -74,7 +74,7 @@ def test_rmse_of_offset_and_sinusoid_is_analytic(scene):
         assert row.unit == unit and row.n_samples == 600 and row.note == ""
         assert abs(row.difference - (row.sph_rmse - row.paper_rmse)) < 1e-12
     # the same with H given as a number
-    table2, _ = rmse_table(run, H, ref, (4.0, 10.0), period=T)
+    table2, _ = rmse_table(run, H, ref, (4.0, 10.0), PAPER, period=T)
     np.testing.assert_allclose(table2.sph_rmse, table.sph_rmse, rtol=0, atol=1e-12)
 
 
@@ -84,22 +84,22 @@ def test_rmse_interpolates_sph_onto_the_experiment_times(scene):
     te = np.arange(4.005, 10.0, 0.02)  # between the SPH samples: linear SPH interpolates exactly
     ref = Reference(time=te, series={"mooring_seaward": 100.0 + 2.0 * te + 3.0,
                                      "W1": 100.0 + 2.01 * te - 0.0046}, path="synthetic.csv")
-    table, _ = rmse_table(run, scene, ref, (4.0, 10.0))
+    table, _ = rmse_table(run, scene, ref, (4.0, 10.0), PAPER)
     row = table.set_index("quantity")
     assert abs(row.loc["mooring_seaward", "sph_rmse"] - 3.0) < 1e-9
     assert abs(row.loc["W1_elevation", "sph_rmse"] - 0.0046 / H) < 1e-9
     assert row.loc["mooring_seaward", "n_samples"] == te.size
     assert np.isnan(row.loc["sway", "sph_rmse"]) and row.loc["sway", "note"] == "no sway in synthetic.csv"
     # experiment samples outside the window are not used
-    none, _ = rmse_table(run, scene, Reference(time=[0.1, 0.2], series={"W1": [0.0, 0.0]}), (4.0, 10.0))
+    none, _ = rmse_table(run, scene, Reference(time=[0.1, 0.2], series={"W1": [0.0, 0.0]}), (4.0, 10.0), PAPER)
     assert none.set_index("quantity").loc["W1_elevation", "note"] == "no experimental samples in the window"
 
 
 def test_without_reference_rmse_is_nan_and_the_paper_values_are_kept(scene):
-    assert PAPER.is_file()
+    assert set(PAPER.quantity) >= set(QUANTITIES)
     t = np.round(np.arange(0.0, 12.0, 0.01), 10)
-    table, sph = rmse_table(synthetic_run(t), scene, None, (4.0, 10.0))
-    paper = pd.read_csv(PAPER).set_index("quantity")
+    table, sph = rmse_table(synthetic_run(t), scene, None, (4.0, 10.0), PAPER)
+    paper = PAPER.set_index("quantity")
     assert list(table.quantity) == list(QUANTITIES)
     assert table.sph_rmse.isna().all() and table.difference.isna().all()
     assert (table.note == NO_REFERENCE).all() and (table.n_samples == 0).all()
@@ -119,12 +119,12 @@ def test_without_reference_rmse_is_nan_and_the_paper_values_are_kept(scene):
     # a 10 Hz oscillation of 6 N/m on a line (the noise of the body's load): its share of the variance
     noisy = synthetic_run(t, lambda c, t: _series(c, t) + (6.0 * np.sin(2 * np.pi * 10.0 * t)
                                                             if c == "mooring_seaward" else 0.0))
-    s = rmse_table(noisy, scene, None, (4.0, 10.0))[1].set_index("quantity")
+    s = rmse_table(noisy, scene, None, (4.0, 10.0), PAPER)[1].set_index("quantity")
     assert s.loc["mooring_seaward", "wave_fraction"] == pytest.approx(9.0**2 / (9.0**2 + 6.0**2), rel=1e-9)
     assert s.loc["mooring_leeward", "wave_fraction"] == pytest.approx(1.0, abs=1e-9)
     # a run shorter than the window: its last period, as in case 1
     t_short = np.round(np.arange(0.0, 4.0, 0.01), 10)
-    table, _ = rmse_table(synthetic_run(t_short), scene, None, (8.0, 20.0))
+    table, _ = rmse_table(synthetic_run(t_short), scene, None, (8.0, 20.0), PAPER)
     assert table.attrs["window"] == pytest.approx((2.99, 3.99))
 
 
@@ -197,9 +197,8 @@ def test_amplitude_spectrum_recovers_harmonics():
 
 
 def test_figures_and_table_write_files(scene, tmp_path):
-    from sphtank.study import table_case2
-    from sphtank.study.figures import (fig06_case2_elevations, fig07_case2_spectra, fig08_case2_motions,
-                                       fig09_case2_tensions)
+    from sphtank.reproduction import table_case2
+    from sphtank.reproduction.figures import fig06_case2_elevations, fig07_case2_spectra, fig08_case2_motions, fig09_case2_tensions
 
     t = np.round(np.arange(0.0, 6.0, 0.01), 10)
     run = synthetic_run(t)

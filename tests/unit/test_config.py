@@ -1,8 +1,8 @@
 """Bad scene input fails before any compute, naming the key, the value and what is valid."""
 import pytest
 
-from sphtank import config
-from sphtank.config import SceneError
+from sphtank import scenes
+from sphtank.scenes import SceneError
 
 
 def _doc(load_case):
@@ -10,46 +10,46 @@ def _doc(load_case):
 
 
 def test_negative_spacing_names_key_and_range(load_case):
-    doc = config.merge(_doc(load_case), {"numerics": {"dx": -0.02}})
+    doc = scenes.merge(_doc(load_case), {"numerics": {"dx": -0.02}})
     with pytest.raises(SceneError) as exc:
-        config.from_dict(doc)
+        scenes.from_dict(doc)
     msg = str(exc.value)
     assert "numerics.dx = -0.02" in msg and "> 0" in msg
 
 
 def test_water_deeper_than_tank(load_case):
-    doc = config.merge(_doc(load_case), {"water": {"depth": 1.2}})
+    doc = scenes.merge(_doc(load_case), {"water": {"depth": 1.2}})
     with pytest.raises(SceneError) as exc:
-        config.from_dict(doc)
+        scenes.from_dict(doc)
     msg = str(exc.value)
     assert "water.depth = 1.2" in msg and "<= 0.9" in msg
 
 
 def test_unknown_key_lists_valid_keys(load_case):
-    doc = config.merge(_doc(load_case), {"numerics": {"alpah": 0.1}})
+    doc = scenes.merge(_doc(load_case), {"numerics": {"alpah": 0.1}})
     with pytest.raises(SceneError) as exc:
-        config.from_dict(doc)
+        scenes.from_dict(doc)
     msg = str(exc.value)
     assert "'alpah'" in msg and "alpha" in msg and "numerics" in msg
 
 
 def test_unknown_integrator_lists_choices(load_case):
-    doc = config.merge(_doc(load_case), {"numerics": {"integrator": "rk4"}})
+    doc = scenes.merge(_doc(load_case), {"numerics": {"integrator": "rk4"}})
     with pytest.raises(SceneError, match="numerics.integrator = 'rk4'.*predictor_corrector"):
-        config.from_dict(doc)
+        scenes.from_dict(doc)
 
 
 def test_gauge_outside_tank(load_case):
-    doc = config.merge(_doc(load_case), {"gauges": [{"name": "G", "x": 9.0}]})
+    doc = scenes.merge(_doc(load_case), {"gauges": [{"name": "G", "x": 9.0}]})
     with pytest.raises(SceneError, match=r"gauges\[0\].*x = 9.0.*outside the tank"):
-        config.from_dict(doc)
+        scenes.from_dict(doc)
 
 
 def test_missing_required_key(load_case):
     doc = _doc(load_case)
     del doc["numerics"]["dx"]
     with pytest.raises(SceneError, match="numerics.*'dx' is a required property"):
-        config.from_dict(doc)
+        scenes.from_dict(doc)
 
 
 def test_defaults_are_filled_and_hash_is_stable(load_case):
@@ -58,7 +58,7 @@ def test_defaults_are_filled_and_hash_is_stable(load_case):
     assert a.numerics.boundary_correction.beta == 0.8
     assert a.numerics.h == pytest.approx(1.5 * a.numerics.dx)
     assert a.hash() == b.hash()
-    c = config.replace(a, numerics={"alpha": 0.02})
+    c = scenes.replace(a, numerics={"alpha": 0.02})
     assert c.hash() != a.hash()
 
 
@@ -82,12 +82,12 @@ def test_cli_check_counts_the_particles_and_steps_a_run_would_take(capsys):
 
     from conftest import CASES
     from sphtank import cli
-    from sphtank.model import Model
+    from sphtank.solver.model import Model
 
     assert cli.main(["check", str(CASES / "still_water.yaml"), "--set", "numerics.dx=0.04",
                      "--set", "numerics.relaxation_time=0", "--threads", "1"]) == 0
     out = capsys.readouterr().out
-    scene = config.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.04}})
+    scene = scenes.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.04}})
     c = Model(scene).p.counts()
     assert f"particles: {c['total']} (fluid {c['fluid']}, wall {c['wall']}," in out
     dt, steps = re.search(r"first dt = (\S+) s; about (\d+) steps for (\S+) s", out).group(1, 2)
@@ -134,28 +134,28 @@ def test_a_scene_file_reads_exponent_numbers_without_a_dot(tmp_path):
     text = (CASES / "peng2013.yaml").read_text().replace("stiffness: 1.0e+6", "stiffness: 1e6")
     assert text.count("stiffness: 1e6") == 2
     (tmp_path / "case.yaml").write_text(text)
-    scene = config.load(tmp_path / "case.yaml")
+    scene = scenes.load(tmp_path / "case.yaml")
     assert [m.stiffness for m in scene.moorings] == [1.0e6, 1.0e6]
-    assert config.read_yaml("a: 2E-3\nb: e5\nc: 1_0\nd: 1e6x") == {"a": 0.002, "b": "e5", "c": 10, "d": "1e6x"}
+    assert scenes.read_yaml("a: 2E-3\nb: e5\nc: 1_0\nd: 1e6x") == {"a": 0.002, "b": "e5", "c": 10, "d": "1e6x"}
 
 
 def test_wave_beyond_breaking_limit_warns_naming_the_key(load_case):
     # Miche at T = 1.0 s, d = 0.6 m: H_max = 0.142 L tanh(kd) = 0.215 m
     # (the paddle moved out to make room for the 0.30 m stroke such a wave needs)
-    with pytest.warns(config.SceneWarning, match=r"wavemaker.wave_height = 0.25: beyond the breaking limit H_max = 0.215"):
+    with pytest.warns(scenes.SceneWarning, match=r"wavemaker.wave_height = 0.25: beyond the breaking limit H_max = 0.215"):
         load_case("wave_tank", wavemaker={"wave_height": 0.25, "x": 0.4})
 
 
 def test_madsen_outside_validity_warns_naming_the_key(load_case):
     # T = 4 s, d = 0.6 m, H = 0.1 m: H L^2 / d^3 = 43 > 8 pi^2 / 3 = 26.3
-    with pytest.warns(config.SceneWarning, match=r"wavemaker.second_order = true .* outside Madsen's validity"):
+    with pytest.warns(scenes.SceneWarning, match=r"wavemaker.second_order = true .* outside Madsen's validity"):
         load_case("wave_tank", wavemaker={"wave_height": 0.1, "wave_period": 4.0, "x": 0.4},
                   damping={"x_start": 3.0, "length": 4.0})
 
 
 def test_a_wave_of_few_particle_spacings_warns_naming_the_key(load_case):
     # T = 0.45 s, d = 0.6 m: L = g T^2 / (2 pi) tanh(kd) = 0.316 m, 15.8 spacings of 0.02 m
-    with pytest.warns(config.SceneWarning, match=r"wavemaker.wave_period = 0.45: its wavelength 0.316\d m spans "
+    with pytest.warns(scenes.SceneWarning, match=r"wavemaker.wave_period = 0.45: its wavelength 0.316\d m spans "
                                                   r"only 15.8 particle spacings"):
         load_case("wave_tank", wavemaker={"wave_period": 0.45, "wave_height": 0.01})
 
@@ -164,7 +164,7 @@ def test_a_wave_within_both_limits_does_not_warn(load_case):
     import warnings
 
     with warnings.catch_warnings():
-        warnings.simplefilter("error", config.SceneWarning)
+        warnings.simplefilter("error", scenes.SceneWarning)
         load_case("wave_tank")
 
 
@@ -234,7 +234,7 @@ def test_more_bad_input_fails_before_compute_naming_the_key(load_case, overrides
 
 
 def test_provenance_comment_holds_every_run_key_and_the_scene_yaml():
-    from sphtank.output import provenance_comment
+    from sphtank.output.netcdf import provenance_comment
 
     attrs = {"sphtank_version": "0.1.0", "git_commit": "0123456789abcdef", "git_dirty": 1,
              "numpy_version": "2.4", "numba_version": "0.68", "numba_threads": 2, "cpu": "Xeon",
@@ -316,7 +316,7 @@ def test_non_finite_body_mass_and_line_stiffness_are_refused(load_case):
 
 
 def test_a_wave_past_the_depth_breaking_limit_warns(load_case):
-    with pytest.warns(config.SceneWarning, match=r"H/d = 0.833 is beyond the depth-limited breaking index 0.78"):
+    with pytest.warns(scenes.SceneWarning, match=r"H/d = 0.833 is beyond the depth-limited breaking index 0.78"):
         load_case("wave_tank", wavemaker={"wave_height": 0.5, "wave_period": 1.0, "x": 0.4}, water={"x_min": 0.4})
 
 
@@ -350,12 +350,12 @@ def test_check_refuses_a_case_larger_than_half_the_memory_before_allocating(caps
 
 
 def test_check_warns_of_a_stiff_line_setting_millions_of_steps(capsys):
-    from sphtank import config
+    from sphtank import scenes
     from sphtank.cli import _estimate_or_refuse
     from conftest import CASES
 
-    case2 = config.load(CASES / "peng2013.yaml").raw
-    scene = config.load(CASES / "peng2013.yaml",
+    case2 = scenes.load(CASES / "peng2013.yaml").raw
+    scene = scenes.load(CASES / "peng2013.yaml",
                         {"moorings": [{**ml, "stiffness": 1e12} for ml in case2["moorings"]],
                          "run": {"duration": 1.0}})
     _estimate_or_refuse(scene, force=False)

@@ -4,7 +4,7 @@ import pytest
 import xarray as xr
 
 from sphtank.analysis import dam_break
-from sphtank.kernels.checks import fluid_extent
+from sphtank.solver.kernels.checks import fluid_extent
 
 
 def test_fluid_extent_skips_walls_and_bodies():
@@ -53,7 +53,7 @@ def test_reference_file_reads_times_fronts_and_source():
 @pytest.mark.parametrize("status", ["completed", "failed: run unstable at t = 0.717613 s"])
 def test_table_states_its_numbers_and_a_stopped_run(tmp_path, load_case, status):
     from conftest import REFERENCE
-    from sphtank.study.tables import dam_break_front
+    from sphtank.reproduction.tables import dam_break_front
 
     t = np.linspace(0.0, 0.75, 76)
     run = _run(t, 1.0 + 4.0 * t)

@@ -136,7 +136,7 @@ def test_theory_for_the_incident_at_the_face_when_the_wave_weakens_on_its_way(lo
 
 
 def test_table_gives_both_normalisations_and_no_face_numbers_without_face_gauges(load_case, tmp_path):
-    from sphtank.study.tables import fixed_box_pressure
+    from sphtank.reproduction.tables import fixed_box_pressure
 
     scene = load_case("fixed_box", numerics={"dx": 0.005})
     body, d = scene.bodies[0], scene.water.depth

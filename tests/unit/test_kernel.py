@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from scipy import integrate
 
-from sphtank.kernels import wendland
+from sphtank.solver.kernels import wendland
 
 
 def _lattice_sum(h_over_dx, offset=(0.0, 0.0)):

@@ -9,14 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sphtank.theory.mei_black import (
-    CASE1,
-    CASE1_PROBES,
-    case1,
-    convergence,
-    dispersion_roots,
-    solve,
-)
+from sphtank.theory.mei_black import CASE1, CASE1_PROBES, case1, convergence, dispersion_roots, solve
 
 REF = dict(depth=0.4, breadth=0.5, period=1.2, draft=0.1)
 PROBES_CSV = Path(__file__).resolve().parents[2] / "config" / "reference" / "paper" / "table1_pressure_probes.csv"

@@ -4,7 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from sphtank import geometry, mooring
+from sphtank.scenes import geometry, moorings as mooring
+from sphtank.solver import moorings as lines
 
 RHO0, G = 1000.0, 9.81
 
@@ -13,19 +14,19 @@ def test_slack_line_carries_no_tension():
     # shorter than its rest length l_initial - T0/k: slack, whatever its damping or rate
     l_i, t0, k = 0.4, 100.0, 1e6
     rest = l_i - t0 / k
-    t = mooring.tension([rest - 1e-3, rest - 1e-6, 0.1], [5.0, -5.0, 0.0], l_i, t0, k, damping=50.0)
+    t = lines.tension([rest - 1e-3, rest - 1e-6, 0.1], [5.0, -5.0, 0.0], l_i, t0, k, damping=50.0)
     assert np.all(t == 0.0)
 
 
 def test_taut_line_is_hookean():
     l_i, t0, k = 0.4, 100.0, 1e6
     dl = np.array([-5e-5, 0.0, 1e-4, 1e-3])
-    t = mooring.tension(l_i + dl, 0.0, l_i, t0, k)
+    t = lines.tension(l_i + dl, 0.0, l_i, t0, k)
     assert np.allclose(t, t0 + k * dl, rtol=1e-12)
     # slope = stiffness
     assert np.allclose(np.diff(t) / np.diff(dl), k, rtol=1e-9)
     # damping adds c dl/dt while taut
-    assert mooring.tension(l_i, 0.2, l_i, t0, k, damping=30.0) == pytest.approx(t0 + 6.0, rel=1e-12)
+    assert lines.tension(l_i, 0.2, l_i, t0, k, damping=30.0) == pytest.approx(t0 + 6.0, rel=1e-12)
 
 
 def test_anchor_on_bed_at_sixty_degrees():
@@ -89,15 +90,15 @@ def test_a_written_scene_reloads_to_the_same_scene(load_case):
     # without applying them twice
     import yaml
 
-    from sphtank import config
+    from sphtank import scenes
 
     for name in ("peng2013",):
         s = load_case(name)
-        again = config.from_dict(yaml.safe_load(s.to_yaml()))
+        again = scenes.from_dict(yaml.safe_load(s.to_yaml()))
         assert again.bodies == s.bodies and again.moorings == s.moorings and again.hash() == s.hash()
     s = load_case("still_water", bodies=[{"name": "b", "center": [3.0, 0.57], "width": 0.4, "height": 0.15,
                                           "motion": "free", "density": 700.0}])
-    again = config.from_dict(yaml.safe_load(s.to_yaml()))
+    again = scenes.from_dict(yaml.safe_load(s.to_yaml()))
     assert again.bodies == s.bodies
     assert s.bodies[0].mass == pytest.approx(42.0) and s.bodies[0].inertia == pytest.approx(0.63875)
 
@@ -106,7 +107,7 @@ def test_line_kernel_is_the_array_law_on_moving_bodies():
     """kernels.body.line_loads (the time loop's) against mooring.line_state and
     mooring.tension (the same law over arrays) for two rolled, moving bodies with taut,
     damped and slack lines: tensions and (Fx, Fy, M about G) to round-off."""
-    from sphtank.kernels.body import line_loads
+    from sphtank.solver.kernels.body import line_loads
 
     rng = np.random.default_rng(7)
     q = np.array([[2.0, 0.45, 0.12], [4.0, 0.50, -0.3]])
@@ -124,8 +125,8 @@ def test_line_kernel_is_the_array_law_on_moving_bodies():
     line_loads(q, v, body, local, anchor, l0, t0, k, c, tension, out)
     # the reference, from the fairleads' rigid motion
     vel = np.c_[v[body, 0] - v[body, 2] * r[:, 1], v[body, 1] + v[body, 2] * r[:, 0]]
-    length, rate, e = mooring.line_state(pos, anchor, vel)
-    t = mooring.tension(length, rate, l0, t0, k, c)
+    length, rate, e = lines.line_state(pos, anchor, vel)
+    t = lines.tension(length, rate, l0, t0, k, c)
     assert t[-1] == 0.0 and np.all(t[:-1] > 0.0)
     assert np.allclose(tension, t, rtol=1e-13, atol=0.0)
     ref = np.zeros((2, 3))

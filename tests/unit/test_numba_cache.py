@@ -1,11 +1,11 @@
-"""sphtank.kernels.cache_use: a run states whether its kernels were compiled in its own
+"""sphtank.solver.kernels.cache_use: a run states whether its kernels were compiled in its own
 process or loaded from numba's cache (the two can round differently: README, engine
 layout), so it must tell the two apart."""
 import os
 import subprocess
 import sys
 
-PROBE = ("from sphtank.kernels import cache_use, wendland, eos\n"
+PROBE = ("from sphtank.solver.kernels import cache_use, wendland, eos\n"
          "wendland.w(0.5, 1.0)\n"
          "eos.tait_pressure(1001.0, 1000.0, 1e5, 7.0)\n"
          "print(*cache_use())\n")

@@ -12,9 +12,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sphtank import config
-from sphtank.kernels.interpolate import probe_pressure
-from sphtank.model import Model
+from sphtank import scenes
+from sphtank.solver.kernels.interpolate import probe_pressure
+from sphtank.solver.model import Model
 
 DEPTH, RHO0, G = 0.6, 1000.0, 9.81
 
@@ -24,7 +24,7 @@ CASES = Path(__file__).resolve().parents[2] / "config" / "cases"
 
 @pytest.fixture(scope="module")
 def model():
-    m = Model(config.load(CASES / "still_water.yaml", {"tank": {"length": 1.0}, "numerics": {"dx": 0.02},
+    m = Model(scenes.load(CASES / "still_water.yaml", {"tank": {"length": 1.0}, "numerics": {"dx": 0.02},
                                                         "probes": [], "gauges": []}))
     m.sort()
     m.eos()
@@ -73,5 +73,5 @@ def test_scene_key_selects_the_correction_and_rejects_other_values(load_case):
     sc = load_case("still_water", output={"probe_correction": "hydrostatic"})
     assert sc.output.probe_correction == "hydrostatic" and plain.output.probe_correction == "none"
     assert "probe_correction" not in plain.to_yaml()  # absent stays absent: scene hashes keep
-    with pytest.raises(config.SceneError, match="probe_correction"):
+    with pytest.raises(scenes.SceneError, match="probe_correction"):
         load_case("still_water", output={"probe_correction": "linear"})

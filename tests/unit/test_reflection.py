@@ -9,7 +9,9 @@ from sphtank.analysis.harmonics import harmonic
 from sphtank.analysis.reflection import energy_fluxes, goda_suzuki, mansard_funke, spacing_warning
 from sphtank.theory.linear_waves import wavenumber
 
-PAPER = Path(__file__).resolve().parents[2] / "config" / "reference" / "paper"
+from sphtank.reproduction import paper_tables
+
+PAPER = Path(str(paper_tables.path("table4_floating_immersion"))).parent
 T, D = 1.0, 0.6
 K = wavenumber(T, D)
 L = 2 * np.pi / K

@@ -1,4 +1,4 @@
-"""The run-to-run spread (sphtank.study.spread) on constructed analyses, and how a
+"""The run-to-run spread (sphtank.reproduction.spread) on constructed analyses, and how a
 conclusion's margin is set against it (table_study.Check.settled, conclusions.md)."""
 import runpy
 import types
@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sphtank.study import spread as sp
-from sphtank.study import table_study as ts
-from sphtank.study.table_study import NOT_REPRODUCED, REPRODUCED
+from sphtank.reproduction import spread as sp
+from sphtank.reproduction import table_study as ts
+from sphtank.reproduction.table_study import NOT_REPRODUCED, REPRODUCED
 
 from test_study_tables import density_study, immersion_study, length_study
 

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sphtank.particles import BODY, FLUID, WALL
-from sphtank.study.figures import study_style
-from sphtank.study.figures.fig13_velocity_fields import grid_velocity
+from sphtank.solver.kinds import BODY, FLUID, WALL
+from sphtank.reproduction.figures import study_style
+from sphtank.reproduction.figures.fig13_velocity_fields import grid_velocity
 
 T_END, DT = 12.0, 0.05
 GAUGES = ["W1", "Wm", "W2", "W3", "W4"]
@@ -149,14 +149,14 @@ def check_png(path):
     ("fig15_density_motions", "density"), ("fig17_pressure_series", "density")])
 def test_series_figures_write_png(name, study, tmp_path, request):
     ds = request.getfixturevalue(study)
-    mod = importlib.import_module(f"sphtank.study.figures.{name}")
+    mod = importlib.import_module(f"sphtank.reproduction.figures.{name}")
     out = mod.figure(ds, tmp_path / f"{name}.png")
     check_png(out)
 
 
 @pytest.mark.parametrize("name", ["fig10_immersion_elevations", "fig11_immersion_motions"])
 def test_fixed_structure_nan_motions(name, immersion, tmp_path):
-    mod = importlib.import_module(f"sphtank.study.figures.{name}")
+    mod = importlib.import_module(f"sphtank.reproduction.figures.{name}")
     check_png(mod.figure(immersion, tmp_path / "fixed.png", structure="fixed"))
 
 
@@ -167,12 +167,12 @@ def test_all_nan_series_and_windows(density, tmp_path):
               "sway_max", "sway_min", "roll_max", "roll_min", "heave_trough_crest", "heave_trough_trough"):
         ds[v] = ds[v] * np.nan
     for name in ("fig14_density_elevations", "fig15_density_motions", "fig17_pressure_series"):
-        mod = importlib.import_module(f"sphtank.study.figures.{name}")
+        mod = importlib.import_module(f"sphtank.reproduction.figures.{name}")
         check_png(mod.figure(ds, tmp_path / f"{name}.png"))
 
 
 def test_fig13_velocity_fields(length, tmp_path):
-    from sphtank.study.figures.fig13_velocity_fields import figure
+    from sphtank.reproduction.figures.fig13_velocity_fields import figure
 
     cases = [str(c) for c in length["case"].values]
     fields = {cases[0]: write_fields(tmp_path / "a.nc"), cases[3]: write_fields(tmp_path / "b.nc", n_snap=1)}
@@ -181,7 +181,7 @@ def test_fig13_velocity_fields(length, tmp_path):
 
 
 def test_fig16_pressure_fields(density, tmp_path):
-    from sphtank.study.figures.fig16_pressure_fields import figure
+    from sphtank.reproduction.figures.fig16_pressure_fields import figure
 
     cases = {float(r): str(c) for r, c in zip(density["density"].values, density["case"].values)}
     fields = {cases[700.0]: write_fields(tmp_path / "a.nc"), cases[400.0]: write_fields(tmp_path / "b.nc", 4)}

@@ -10,8 +10,8 @@ import pandas as pd
 import pytest
 import xarray as xr
 
-from sphtank.study import table_study as ts
-from sphtank.study.table_study import NOT_REPRODUCED, REPRODUCED, UNDECIDED
+from sphtank.reproduction import table_study as ts
+from sphtank.reproduction.table_study import NOT_REPRODUCED, REPRODUCED, UNDECIDED
 
 ROOT = Path(__file__).resolve().parents[2]
 D1 = [-0.02, 0.0, 0.02, 0.05, 0.10, 0.15]

@@ -14,10 +14,10 @@ import pytest
 import xarray as xr
 import yaml
 
-from sphtank import config
+from sphtank import scenes
 from sphtank.analysis.fixed_box import profile_face_decay
-from sphtank.study import table_study, tables
-from sphtank.study.table_case2 import write as case2_table
+from sphtank.reproduction import table_study, tables
+from sphtank.reproduction.table_case2 import write as case2_table
 
 from conftest import csv_blocks
 
@@ -47,7 +47,7 @@ def case_files(profile: str, case: str):
     d = ROOT / "results" / profile / "cases" / case
     if not (d / "run.nc").is_file():
         pytest.skip(f"no committed run of {case} in results/{profile}")
-    return d / "run.nc", config.load(d / "case.yaml")
+    return d / "run.nc", scenes.load(d / "case.yaml")
 
 
 @pytest.mark.parametrize("profile", PROFILES)
@@ -108,7 +108,7 @@ def test_a_study_cases_analysis_follows_from_its_committed_run(profile, case):
 
 def committed_spread_runs(profile: str) -> dict:
     """{case: {run label: analysis}} of the profile's committed spread (config spread)."""
-    from sphtank.study.spread import OWN_RUN
+    from sphtank.reproduction.spread import OWN_RUN
 
     base = ROOT / "results" / profile
     runs = {}
@@ -126,7 +126,7 @@ def committed_spread_runs(profile: str) -> dict:
 
 @pytest.mark.parametrize("profile", PROFILES)
 def test_spread_table_and_conclusions_follow_from_the_committed_analyses(profile, tmp_path):
-    from sphtank.study.spread import read_spread, table_spread
+    from sphtank.reproduction.spread import read_spread, table_spread
 
     runs = committed_spread_runs(profile)
     if not runs:

@@ -17,7 +17,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 sys.path.insert(0, str(ROOT / "src"))
-from sphtank.study import cases as study_cases  # noqa: E402
+from sphtank.reproduction import cases as study_cases  # noqa: E402
 from conftest import assert_figure, csv_blocks  # noqa: E402
 
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
@@ -108,7 +108,7 @@ def test_smoke_profile_writes_every_table_and_figure(smoke_tree):
     does not need them: each study table lists its study's cases beside the paper's own
     numbers, case 1's table holds Mei & Black at every probe, the engine tables their
     measurements, and conclusions.md says that smoke cannot judge the conclusions."""
-    from sphtank.study import table_study
+    from sphtank.reproduction import table_study
 
     out = smoke_tree / "results" / "smoke"
     for fig in FIGURES:
@@ -135,7 +135,7 @@ def test_every_result_says_how_it_was_made(smoke_tree):
     wall time, steps and CPU reach the analysis, the study dataset and every table."""
     import xarray as xr
 
-    from sphtank.output import RUN_PROVENANCE
+    from sphtank.provenance import RUN_PROVENANCE
 
     out = smoke_tree / "results" / "smoke"
     run = xr.open_dataset(out / "cases" / "fixed_box" / "run.nc", engine="netcdf4")
@@ -222,7 +222,7 @@ def test_a_bad_spread_case_or_replica_stops_the_dag_named_by_its_key(tmp_path, k
 def test_benchmark_target_plans_every_accuracy_run_and_the_stress_table():
     jobs = planned_jobs("benchmark", "--config", "profile=quick", "--forceall")
     runs = [out for rule, out in jobs if rule == "benchmark_run"]
-    from sphtank import accuracy
+    from sphtank.benchmarks import accuracy
 
     spec = CONFIG["benchmark"]["quick"]
     assert len(runs) == len(accuracy.plan(spec["dx"], spec["vary_at"], spec["short_dx"]))

@@ -4,13 +4,12 @@
 
 rule benchmark_run:
     """One run of the run-time-against-error benchmark: wall time and error (one JSON row)."""
-    input:
-        "src/sphtank/accuracy.py",
     output:
         "results/{profile}/benchmark/runs/{run}.json",
     params:
         solver=SOLVER_HASH,
         run=lambda w: benchmark_runs(w.profile)[w.run],
+        cases="config/cases",
     log:
         "results/{profile}/logs/benchmark_run/{run}.log",
     threads: RUN_THREADS
@@ -35,13 +34,12 @@ rule benchmark_accuracy:
 
 
 rule benchmark_stress:
-    input:
-        "src/sphtank/stress.py",
     output:
         csv="results/{profile}/benchmark/stress.csv",
         md="results/{profile}/benchmark/stress.md",
     params:
         solver=SOLVER_HASH,
+        cases="config/cases",
     log:
         "results/{profile}/logs/benchmark_stress.log",
     benchmark:

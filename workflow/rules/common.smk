@@ -7,15 +7,21 @@ if PROFILE not in config["profiles"]:
     raise ValueError(f"config profile = {PROFILE!r}: must be one of {', '.join(config['profiles'])}")
 
 
+# the packages whose code decides what a run writes: an edit there reruns the cases
+SOLVER_PACKAGES = ("scenes", "solver", "simulation", "output", "theory")
+
+
 def solver_hash():
-    """Content hash of the solver sources: an edit of the solver reruns the cases
-    (Snakemake does not track modules that a script imports; see stack-notes.md)."""
+    """Content hash of the solver's packages (SOLVER_PACKAGES): an edit of the solver reruns
+    the cases; one of the analysis, the reproduction's tables and figures, the benchmarks
+    or the command line does not (Snakemake does not track modules that a script imports)."""
     h = hashlib.sha256()
     root = Path(workflow.basedir) / "src" / "sphtank"
-    for p in sorted(root.rglob("*.py")) + sorted(root.rglob("*.yaml")):
-        if "study" in p.parts or "analysis" in p.parts or p.name in ("bench.py", "cli.py", "stress.py", "accuracy.py", "absorption.py"):
-            continue  # tables, figures, the benchmark and the command line do not change a run
-        h.update(p.read_bytes())
+    for package in SOLVER_PACKAGES:
+        for p in sorted((root / package).rglob("*.py")) + sorted((root / package).rglob("*.yaml")):
+            h.update(str(p.relative_to(root)).encode())
+            h.update(p.read_bytes())
+    h.update((root / "provenance.py").read_bytes())
     return h.hexdigest()[:16]
 
 
@@ -25,9 +31,9 @@ SOLVER_HASH = solver_hash()
 RUN_THREADS = config.get("run_threads", {}).get(PROFILE, 2)
 
 
-# The parameter study's cases, generated from config["study"] (sphtank.study.cases).
-from sphtank.config import merge as _merge, read_yaml as _read_yaml
-from sphtank.study import cases as _study
+# The parameter study's cases, generated from config["study"] (sphtank.reproduction.cases).
+from sphtank.scenes import merge as _merge, read_yaml as _read_yaml
+from sphtank.reproduction import cases as _study
 
 STUDY = config.get("study")
 STUDY_CASES = _study.study_cases(STUDY) if STUDY else {}
@@ -61,7 +67,7 @@ def check_case_scenes(cases):
     import types
     import warnings
 
-    from sphtank.config import SceneError, load
+    from sphtank.scenes import SceneError, load
 
     bad, snapshots = [], []
     for case in cases:
@@ -131,8 +137,8 @@ def figure_snapshot_cases(figure):
     return [min(rows, key=lambda r: abs(r[0][key] - v))[1].name for v in wanted]
 
 
-# The run-time-against-error benchmark's runs (sphtank.accuracy), by name, per profile.
-from sphtank import accuracy as _accuracy
+# The run-time-against-error benchmark's runs (sphtank.benchmarks.accuracy), by name, per profile.
+from sphtank.benchmarks import accuracy as _accuracy
 
 
 def benchmark_runs(profile):
@@ -151,7 +157,7 @@ def fixed_box_face_decay(w):
     return profile_face_decay(config["fixed_box"], w.profile)
 
 
-# Run-to-run spread (config spread, sphtank.study.spread): which study cases a profile reruns,
+# Run-to-run spread (config spread, sphtank.reproduction.spread): which study cases a profile reruns,
 # and with what.  A replica's scene is its case's case.yaml with the replica's overrides and
 # no snapshots (no figure reads a replica's fields).
 SPREAD = config.get("spread") or {"replicas": {}, "cases": {}}
@@ -177,7 +183,7 @@ def replica_overrides(replica):
 def spread_runs(profile):
     """[case, run label, analysis path] of every run of the profile's spread: each case's own
     run (label study.spread.OWN_RUN) and its replicas."""
-    from sphtank.study.spread import OWN_RUN
+    from sphtank.reproduction.spread import OWN_RUN
 
     out = []
     for case in spread_cases(profile):
@@ -190,7 +196,7 @@ def check_spread_scenes():
     """Each replica's scene, on the first spread case's, is valid before any job runs."""
     import types
 
-    from sphtank.config import SceneError, load
+    from sphtank.scenes import SceneError, load
 
     cases = spread_cases(PROFILE)
     if not cases:

@@ -1,1 +1,1 @@
-../../src/sphtank/schemas/scene.schema.yaml
+../../src/sphtank/scenes/schema.yaml

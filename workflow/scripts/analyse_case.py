@@ -3,14 +3,14 @@ and, for every case, the noise spectra of its raw signals (sphtank.analysis.nois
 import logging
 
 
-from sphtank import config
+from sphtank import scenes
 from sphtank.analysis import noise
 from sphtank.analysis.study import analyse_case, fixed_theory
-from sphtank.output import write_netcdf
-from sphtank import rules
+from sphtank.output.netcdf import write_netcdf
+from sphtank.reproduction import rules
 
 rules.start(snakemake)
-scene = config.load(snakemake.input.case)
+scene = scenes.load(snakemake.input.case)
 with rules.open_dataset(snakemake.input.run) as run:
     run = run.load()
 if snakemake.params.window is None:  # a study case: its own steady window

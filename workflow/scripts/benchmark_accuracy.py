@@ -1,9 +1,9 @@
 """benchmark_accuracy: the benchmark's runs -> CSV, convergence orders, Markdown, Pareto figure."""
 import json
 
-from sphtank.output import provenance
-from sphtank.study import accuracy_report
-from sphtank import rules
+from sphtank.provenance import provenance
+from sphtank.reproduction import accuracy_report
+from sphtank.reproduction import rules
 
 rules.start(snakemake)
 rows = [json.loads(open(p).read()) for p in snakemake.input]

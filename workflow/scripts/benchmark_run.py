@@ -4,12 +4,12 @@ import logging
 
 import numba
 
-from sphtank import accuracy
-from sphtank.output import write_text
-from sphtank import rules
+from sphtank.benchmarks import accuracy
+from sphtank.output.netcdf import write_text
+from sphtank.reproduction import rules
 
 rules.start(snakemake, threads=True)
-row = accuracy.measure(dict(snakemake.params.run))
+row = accuracy.measure(dict(snakemake.params.run), snakemake.params.cases)
 row["threads"] = numba.get_num_threads()
 logging.info(row)
 write_text(json.dumps(row, indent=1, default=float) + "\n", snakemake.output[0])

@@ -5,15 +5,16 @@ import shutil
 from pathlib import Path
 
 
-from sphtank import config
-from sphtank.output import provenance, write_text
+from sphtank import scenes
+from sphtank.provenance import provenance
+from sphtank.output.netcdf import write_text
 from sphtank.theory import linear_waves
-from sphtank.calibration import calibrate, calibration_scene
-from sphtank import rules
+from sphtank.simulation.calibration import calibrate, calibration_scene
+from sphtank.reproduction import rules
 
 rules.start(snakemake, threads=True)
 wave = snakemake.params.wave
-scene = calibration_scene(config.read_yaml(Path(snakemake.input.base).read_text()), wave["period"],
+scene = calibration_scene(scenes.read_yaml(Path(snakemake.input.base).read_text()), wave["period"],
                           wave["height"], snakemake.params.x_target, snakemake.params.numerics,
                           name=snakemake.wildcards.wave, overrides=snakemake.params.overrides)
 work = Path(snakemake.output[0]).with_suffix("")

@@ -3,8 +3,8 @@ import logging
 
 
 from sphtank.analysis.study import collect_study
-from sphtank.output import write_netcdf
-from sphtank import rules
+from sphtank.output.netcdf import write_netcdf
+from sphtank.reproduction import rules
 
 rules.start(snakemake)
 members = []

@@ -2,11 +2,11 @@
 import logging
 
 
-from sphtank import config
-from sphtank.study.figures.fig_dam_break_front import make
-from sphtank import rules
+from sphtank import scenes
+from sphtank.reproduction.figures.fig_dam_break_front import make
+from sphtank.reproduction import rules
 
 rules.start(snakemake)
 with rules.open_dataset(snakemake.input.run) as run:
-    logging.info("dam-break front: %s", make(run, config.load(snakemake.input.case), snakemake.input.reference,
+    logging.info("dam-break front: %s", make(run, scenes.load(snakemake.input.case), snakemake.input.reference,
                                              snakemake.output[0]))

@@ -1,9 +1,9 @@
 """fig_study: one parameter-study figure (params.figure names its module under
-sphtank.study.figures) from a study dataset, and for Figs. 13 and 16 the cases' fields.nc -> PNG."""
+sphtank.reproduction.figures) from a study dataset, and for Figs. 13 and 16 the cases' fields.nc -> PNG."""
 import importlib
 import logging
 
-from sphtank import rules
+from sphtank.reproduction import rules
 
 
 def as_list(v):
@@ -11,7 +11,7 @@ def as_list(v):
 
 
 rules.start(snakemake)
-figure = importlib.import_module(f"sphtank.study.figures.{snakemake.params.figure}").figure
+figure = importlib.import_module(f"sphtank.reproduction.figures.{snakemake.params.figure}").figure
 study = rules.open_dataset(snakemake.input.study)
 study.load()
 study.close()

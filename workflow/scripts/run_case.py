@@ -5,11 +5,12 @@ import logging
 import sys
 from pathlib import Path
 
-from sphtank import config, rules
+from sphtank import scenes
+from sphtank.reproduction import rules
 from sphtank.simulation import InstabilityError, Interrupted, from_scene
 
 rules.start(snakemake, threads=True)
-scene = config.load(snakemake.input.case)
+scene = scenes.load(snakemake.input.case)
 out = Path(snakemake.output.run).parent
 try:
     from_scene(scene, out, checkpoints=True).run(progress=True, signals=True)  # resumes an interrupted run

@@ -2,14 +2,14 @@
 import logging
 
 
-from sphtank import config
+from sphtank import scenes
 from sphtank.analysis.case2 import read_reference
-from sphtank.study.table_case2 import write
-from sphtank import rules
+from sphtank.reproduction.table_case2 import write
+from sphtank.reproduction import rules
 
 rules.start(snakemake)
 reference = read_reference(snakemake.params.reference_dir)  # None when it holds no series.csv
 logging.info(reference.describe() if reference is not None else "experimental series not available")
 with rules.open_dataset(snakemake.input.run) as run:
-    write(run, config.load(snakemake.input.case), reference, tuple(snakemake.params.window),
+    write(run, scenes.load(snakemake.input.case), reference, tuple(snakemake.params.window),
           snakemake.output.csv, snakemake.output.md)

@@ -2,12 +2,12 @@
 import logging
 
 
-from sphtank import config
-from sphtank.study.tables import dam_break_front
-from sphtank import rules
+from sphtank import scenes
+from sphtank.reproduction.tables import dam_break_front
+from sphtank.reproduction import rules
 
 rules.start(snakemake)
 with rules.open_dataset(snakemake.input.run) as run:
-    _, stats = dam_break_front(run, config.load(snakemake.input.case), snakemake.input.reference,
+    _, stats = dam_break_front(run, scenes.load(snakemake.input.case), snakemake.input.reference,
                                snakemake.output.csv, snakemake.output.md)
 logging.info("dam-break front: %s", stats)

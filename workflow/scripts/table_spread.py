@@ -2,8 +2,8 @@
 import logging
 
 
-from sphtank.study.spread import table_spread
-from sphtank import rules
+from sphtank.reproduction.spread import table_spread
+from sphtank.reproduction import rules
 
 rules.start(snakemake)
 runs = {}

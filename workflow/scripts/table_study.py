@@ -3,8 +3,8 @@ Markdown, or conclusions.md, from the study datasets results/<profile>/studies/*
 import logging
 
 
-from sphtank.study import table_study
-from sphtank import rules
+from sphtank.reproduction import table_study
+from sphtank.reproduction import rules
 
 NEEDS = {"table4": ("immersion",), "table5": ("immersion",), "table6": ("immersion",),
          "table_length": ("length",), "table_density": ("density",),
@@ -22,7 +22,7 @@ for name in NEEDS[table]:
 if table == "conclusions":
     spread = getattr(snakemake.input, "spread", None)  # when config.yaml spread lists cases
     if spread is not None:
-        from sphtank.study.spread import read_spread
+        from sphtank.reproduction.spread import read_spread
         spread = read_spread(spread)
     result = table_study.conclusions(*studies, snakemake.output.md, spread=spread)
     logging.info("verdicts: %s", "; ".join(f"{c}: {v}" for c, v in zip(result.conclusion, result.verdict)))

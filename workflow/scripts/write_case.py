@@ -4,15 +4,15 @@ import json
 import logging
 import math
 
-from sphtank import config
-from sphtank.output import write_text
-from sphtank import rules
+from sphtank import scenes
+from sphtank.output.netcdf import write_text
+from sphtank.reproduction import rules
 
 rules.start(snakemake)
 overrides = dict(snakemake.params.overrides)
 if "calibration" in snakemake.input.keys():
     cal = json.loads(open(snakemake.input.calibration).read())
-    base = config.load(snakemake.input.base, overrides)
+    base = scenes.load(snakemake.input.base, overrides)
     wm = base.wavemaker
     if not (math.isclose(cal["wave_period_s"], wm.wave_period) and math.isclose(cal["wave_height_target_m"], wm.wave_height)):
         raise ValueError(f"{snakemake.input.calibration}: calibrated for T = {cal['wave_period_s']} s, "
@@ -21,8 +21,8 @@ if "calibration" in snakemake.input.keys():
     if not math.isclose(cal["dx_m"], base.numerics.dx):
         raise ValueError(f"{snakemake.input.calibration}: made at dx = {cal['dx_m']} m, the case runs at "
                          f"dx = {base.numerics.dx} m")
-    overrides = config.merge(overrides, {"wavemaker": {"stroke": cal["stroke_m"]}})
+    overrides = scenes.merge(overrides, {"wavemaker": {"stroke": cal["stroke_m"]}})
     logging.info(f"stroke {cal['stroke_m']:.5f} m from {snakemake.input.calibration}")
-scene = config.load(snakemake.input.base, overrides)
+scene = scenes.load(snakemake.input.base, overrides)
 write_text(scene.to_yaml(), snakemake.output[0])
 logging.info(f"{scene.name}: {scene.hash()}")

@@ -50,11 +50,8 @@ from typing import NamedTuple
 import numpy as np
 import pandas as pd
 
-from .harmonics import clip_to_record, harmonic, wave_fraction
+from sphtank.analysis.harmonics import clip_to_record, harmonic, wave_fraction
 
-ROOT = Path(__file__).resolve().parents[3]
-REFERENCE_DIR = ROOT / "config" / "reference" / "peng2013"
-PAPER_TABLE2 = ROOT / "config" / "reference" / "paper" / "table2_rmse_validation.csv"
 SERIES_FILE = "series.csv"
 TIME_COLUMN = "time_s"
 NO_REFERENCE = "experimental series not available"
@@ -79,7 +76,7 @@ LABELS = {"W1": "W1 elevation", "W2": "W2 elevation", "W3": "W3 elevation", "W4"
 
 __all__ = ["Reference", "Spectrum", "read_reference", "paper_rmse", "sph_series", "rmse",
            "rmse_table", "amplitude_spectrum", "analysis_window", "QUANTITIES", "COLUMNS",
-           "NO_REFERENCE", "REFERENCE_DIR"]
+           "NO_REFERENCE"]
 
 
 # --------------------------------------------------------------------------- reference
@@ -111,15 +108,13 @@ class Reference:
 
     @property
     def name(self) -> str:
-        """The path relative to the working directory (the workflow root) or to the
-        repository when it lies under one of them, else as given."""
+        """The path relative to the working directory (the workflow root) when it lies
+        under it, else as given."""
         p = Path(self.path)
-        for base in (Path.cwd(), ROOT):
-            try:
-                return str(p.resolve().relative_to(base.resolve()))
-            except (ValueError, OSError):
-                pass
-        return self.path
+        try:
+            return str(p.resolve().relative_to(Path.cwd().resolve()))
+        except (ValueError, OSError):
+            return self.path
 
     def describe(self, short=False) -> str:
         """'experiment: <name> (sha256 1234abcd5678, 2001 samples, 0-20 s)' for provenance
@@ -155,7 +150,7 @@ def _check_series(t, series, where):
                              "not finite; leave the column out or cut the record instead")
 
 
-def read_reference(directory=REFERENCE_DIR):
+def read_reference(directory):
     """The experimental series in ``directory/series.csv`` (format: module docstring), or
     None when ``directory`` is None, does not exist or holds no series.csv.
 
@@ -225,15 +220,11 @@ def _check_header(header, path):
         raise ValueError(f"{path}: no quantity column; expected one or more of {', '.join(COLUMNS)}")
 
 
-def paper_rmse(path=PAPER_TABLE2) -> pd.DataFrame:
-    """The paper's Table 2 (quantity, unit, rmse) as printed."""
-    path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"{path}: the paper's Table 2 (RMSE of validation case 2) is missing")
-    table = pd.read_csv(path, comment="#")
+def check_paper_rmse(table: pd.DataFrame, where: str = "the paper's Table 2") -> pd.DataFrame:
+    """The paper's Table 2 (quantity, unit, rmse) with a row for every quantity."""
     missing = set(QUANTITIES) - set(table.quantity)
     if missing:
-        raise ValueError(f"{path}: no row for {', '.join(sorted(missing))}")
+        raise ValueError(f"{where}: no row for {', '.join(sorted(missing))}")
     return table
 
 
@@ -309,13 +300,14 @@ def _scene_H_T(scene_or_H, period):
     return float(wm.wave_height), float(period or wm.wave_period)
 
 
-def rmse_table(run, scene_or_H, reference, window, period=None, paper=PAPER_TABLE2):
+def rmse_table(run, scene_or_H, reference, window, paper, period=None):
     """Table 2 of the paper for this run: (table, sph).
 
     scene_or_H: the case's Scene (H = wavemaker.wave_height, T = wavemaker.wave_period)
     or the wave height H in m (then give ``period`` for the harmonic columns of ``sph``).
     reference: a Reference (read_reference) or None.  window: (t0, t1) in s, clipped by
     analysis_window to the run (its last period when the run ends before t0 + T).
+    paper: the paper's Table 2 as a DataFrame (quantity, unit, rmse).
 
     table, one row per Table 2 quantity, columns:
       quantity, unit (of the RMSE: m/m, rad, N/m), paper_rmse (Table 2 as printed),
@@ -342,7 +334,7 @@ def rmse_table(run, scene_or_H, reference, window, period=None, paper=PAPER_TABL
     H, T = _scene_H_T(scene_or_H, period)
     t_all = np.asarray(run.time.values, dtype=float)
     window = analysis_window(window, float(t_all[-1]), T)
-    paper_table = paper_rmse(paper).set_index("quantity")
+    paper_table = check_paper_rmse(paper).set_index("quantity")
     rows, sph_rows = [], []
     for quantity, (column, series_unit, unit, per_H) in QUANTITIES.items():
         scale = H if per_H else 1.0

@@ -12,10 +12,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..scene import represented_bounds
-from ..theory import mei_black
-from .harmonics import harmonic
-from .reflection import first_harmonic_amplitudes, goda_suzuki, mansard_funke, separate_decaying
+from sphtank.scenes.lattice import represented_bounds
+from sphtank.theory import mei_black
+from sphtank.analysis.harmonics import harmonic
+from sphtank.analysis.reflection import first_harmonic_amplitudes, goda_suzuki, mansard_funke, separate_decaying
 
 
 def profile_face_decay(fixed_box_config: dict, profile: str) -> float:

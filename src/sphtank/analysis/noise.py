@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .harmonics import harmonic
+from sphtank.analysis.harmonics import harmonic
 
 __all__ = ["acoustic_frequencies", "noise_ratio", "high_share", "spectra"]
 
@@ -166,7 +166,7 @@ def _safe_noise_ratio(t, x, period, window):
 def analyse(run: xr.Dataset, period: float, depth: float, window) -> xr.Dataset:
     """A run's noise analysis (spectra) with the run's provenance and the analysis' commit
     as attributes: the analysis.nc of a case that is not a study case."""
-    from ..output import git_commit, run_provenance
+    from sphtank.provenance import git_commit, run_provenance
 
     t = run.time.values
     end = float(t[-1])

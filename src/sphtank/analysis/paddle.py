@@ -23,8 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .noise import high_share
-from .reflection import mansard_funke
+from sphtank.analysis.noise import high_share
+from sphtank.analysis.reflection import mansard_funke
 
 __all__ = ["TrainTiming", "PaddleReflection", "paddle_reflection"]
 

@@ -15,10 +15,10 @@ import math
 import numpy as np
 import xarray as xr
 
-from ..theory import linear_waves
-from . import noise
-from .harmonics import harmonic, wave_fraction
-from .reflection import energy_fluxes, goda_suzuki, mansard_funke
+from sphtank.theory import linear_waves
+from sphtank.analysis import noise
+from sphtank.analysis.harmonics import harmonic, wave_fraction
+from sphtank.analysis.reflection import energy_fluxes, goda_suzuki, mansard_funke
 
 SEAWARD = ("W1", "Wm", "W2")
 LEEWARD = ("W3", "W4")
@@ -183,7 +183,7 @@ def analyse_case(run, scene, wave_height=None, window=None):
                     stats = tension_statistics(t, run.line_tension.sel(line=name).values, T, window)
                     for k in TENSION_STATISTICS:
                         tension[k][j] = stats[k]
-    from ..scene import represented_bounds
+    from sphtank.scenes.lattice import represented_bounds
     x0, x1, y0, y1 = represented_bounds(scene, 0)
     m, rad, one = "m", "rad", "1"
     scalars = {
@@ -227,7 +227,7 @@ def analyse_case(run, scene, wave_height=None, window=None):
 
 def _case_attrs(run, scene, H):
     """The attributes of a case's analysis: the run's provenance and the case's wave."""
-    from ..output import git_commit, run_provenance
+    from sphtank.provenance import git_commit, run_provenance
 
     out = {k: run.attrs[k] for k in ("case", "dx_m") if k in run.attrs}
     out.update(run_provenance(run.attrs))
@@ -270,8 +270,8 @@ def fixed_theory(scene, n_modes=80):
     """Linear theory (Mei & Black, theory.mei_black) K_R, K_T for the fixed body the
     scene's particles represent: surface-piercing when its top is at or above the still
     water level, submerged otherwise."""
-    from ..scene import represented_bounds
-    from ..theory import mei_black
+    from sphtank.scenes.lattice import represented_bounds
+    from sphtank.theory import mei_black
 
     depth = scene.water.depth
     x0, x1, y0, y1 = represented_bounds(scene, 0)
@@ -367,7 +367,7 @@ def collect_study(study, members, dims=None, profile="?"):
     periods = {float(m[1].attrs["wave_period_s"]) for m in members}
     if len(periods) == 1:
         out.attrs["wave_period_s"] = periods.pop()
-    from ..output import provenance
+    from sphtank.provenance import provenance
     out.attrs["created"] = provenance()["created"]
     return out
 

@@ -228,7 +228,7 @@ def piston_near_field(x, T, d, n_modes=200, g=G):
     displacement, and E(0) is about -0.35 i at T = 1 s, d = 0.6 m (kd = 2.45), -0.04 i at
     T = 2 s.  x may be an array; the sum converges for any x >= 0 (slowly at x = 0).
     """
-    from .mei_black import dispersion_roots
+    from sphtank.theory.mei_black import dispersion_roots
 
     d = float(_positive("d", d))
     omega = 2.0 * np.pi / float(_positive("T", T))

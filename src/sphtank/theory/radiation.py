@@ -91,15 +91,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from .linear_waves import group_speed
-from .mei_black import (
-    _Channel,
-    _cos_cos_integral,
-    _cos_integrals,
-    _sinc,
-    dispersion_roots,
-    solve as _diffraction_solve,
-)
+from sphtank.theory.linear_waves import group_speed
+from sphtank.theory.mei_black import _Channel, _cos_cos_integral, _cos_integrals, _sinc, dispersion_roots, solve as _diffraction_solve
 
 __all__ = [
     "RectangleRadiation",

@@ -1,0 +1,204 @@
+"""The lattice of a scene's particles: water at hydrostatic density, layers of boundary
+particles on the bed and walls (two, more where the kernel support 2h reaches past them),
+the paddle and the bodies, as blocks of arrays by role (solver.fill gives them their kinds);
+and what a scene would cost, from its geometry alone (estimate)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sphtank.scenes import geometry
+from sphtank.scenes.load import Scene
+from sphtank.theory.eos import hydrostatic_density
+
+WALL_LAYERS = 2  # the paper's (h = 1.5 dx); wall_layers() adds layers for wider kernels
+
+
+def wall_layers(numerics) -> int:
+    """Layers of boundary particles on walls, paddle and bodies (method.md 4).
+
+    The first fluid row rests dx/2 off the wall line and layer k lies (k - 1/2) dx
+    behind it, k dx from that row; the layers that row's support 2h reaches are those
+    with k dx < 2h.  Two for h/dx <= 1.5 (the paper's), three up to 2.0, four up to 2.5:
+    with only two at h = 2 dx the wall lacks a third of the density sum it needs, and
+    still water sinks through the bed at 0.16 s.
+    """
+    return max(WALL_LAYERS, math.ceil(2.0 * numerics.h_over_dx - 1e-9) - 1)
+
+
+def lattice(x_min, x_max, y_min, y_max, dx):
+    """Cell-centred square lattice filling [x_min, x_max] x [y_min, y_max] (m)."""
+    nx = int(round((x_max - x_min) / dx))
+    ny = int(round((y_max - y_min) / dx))
+    xs = x_min + (np.arange(nx) + 0.5) * dx
+    ys = y_min + (np.arange(ny) + 0.5) * dx
+    gx, gy = np.meshgrid(xs, ys, indexing="xy")
+    return gx.ravel(), gy.ravel()
+
+
+def lattice_mass(scene: Scene, rho):
+    """Mass of fluid, wall and paddle particles of initial density rho, kg per m of width:
+    rho dx^2 (numerics.particle_mass = hydrostatic: each particle's volume m/rho is its
+    lattice cell, so the initial state is the compressed column at rest) or rho0 dx^2
+    (reference, SPHysics: volumes up to rho0 g d / c0^2 short of dx^2 at the bed, and the
+    column settles with pressures about 2 % above hydrostatic; README, engine notes)."""
+    dx2 = scene.numerics.dx**2
+    if scene.numerics.particle_mass == "hydrostatic":
+        return np.asarray(rho, dtype=float) * dx2
+    return np.full(np.shape(rho), scene.fluid.reference_density * dx2)
+
+
+def fluid_block(scene: Scene):
+    """Fluid particles of the filled region, hydrostatic density (method.md 2.6), m from
+    lattice_mass."""
+    w, f, n = scene.water, scene.fluid, scene.numerics
+    x, y = lattice(w.x_min, w.x_max, 0.0, w.depth, n.dx)
+    rho = hydrostatic_density(w.depth - y, f.reference_density, scene.eos_b, f.gamma, f.gravity)
+    return dict(x=x, y=y, rho=rho, mass=lattice_mass(scene, rho))
+
+
+def tank_walls(scene: Scene):
+    """Two layers (wall_layers) of fixed boundary particles on the bed and both side
+    walls, on the fluid lattice continued outwards: the first layer dx/2 outside the wall
+    line, each next one dx further out, corners filled (as DualSPHysics lays them out).
+    Each has a hydrostatic density where it touches the initial water, and m from
+    lattice_mass.
+
+    (A first layer staggered by dx/2 along the wall, so that the fluid rests in its
+    hollows, was tried: the fluid then settles by 1-4 mm at the start and still water
+    is no calmer; see the README's engine notes.)
+    """
+    t, n, w, f = scene.tank, scene.numerics, scene.water, scene.fluid
+    dx = n.dx
+    th = wall_layers(n) * dx
+    bx, by = lattice(-th, t.length + th, -th, 0.0, dx)  # bed, corners included
+    lx, ly = lattice(-th, 0.0, 0.0, t.height, dx)
+    rx, ry = lattice(t.length, t.length + th, 0.0, t.height, dx)
+    x = np.concatenate([bx, lx, rx])
+    y = np.concatenate([by, ly, ry])
+    wet = (y < w.depth) & (x > w.x_min - 2 * n.h) & (x < w.x_max + 2 * n.h)
+    rho = np.where(wet, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
+                                            scene.eos_b, f.gamma, f.gravity), f.reference_density)
+    return dict(x=x, y=y, rho=rho, mass=lattice_mass(scene, rho))
+
+
+def paddle(scene: Scene):
+    """Two layers (wall_layers) of moving boundary particles behind the paddle face x_p,
+    from the bed up to the wall height: x = x_p - dx/2, x_p - 3 dx/2, ... (method.md 4,
+    8); m from lattice_mass."""
+    t, n, w, f = scene.tank, scene.numerics, scene.water, scene.fluid
+    dx = n.dx
+    xp = scene.wavemaker.x
+    x, y = lattice(xp - wall_layers(n) * dx, xp, 0.0, t.height, dx)
+    rho = np.where(y < w.depth, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
+                                                    scene.eos_b, f.gamma, f.gravity), f.reference_density)
+    return dict(x=x, y=y, rho=rho, mass=lattice_mass(scene, rho))
+
+
+def represented_outline(scene: Scene, index: int):
+    """The outline a body's particles represent: a rectangle snapped to the faces of the
+    fluid lattice (round(width/dx) by round(height/dx) cells, within dx/2 of the given
+    centre), a polygon as given.  (n, 2) vertices, m."""
+    return scene.bodies[index].outline(scene.numerics.dx, (scene.water.x_min, 0.0))
+
+
+def represented_bounds(scene: Scene, index: int):
+    """(x_min, x_max, y_min, y_max) of the outline the body's particles represent, m."""
+    v = represented_outline(scene, index)
+    return float(v[:, 0].min()), float(v[:, 0].max()), float(v[:, 1].min()), float(v[:, 1].max())
+
+
+def _lattice_near(scene: Scene, v, margin):
+    """Points of the fluid lattice (cell centres x_min + (i + 1/2) dx, (j + 1/2) dx) over the
+    bounding box of outline v widened by margin."""
+    dx, ox = scene.numerics.dx, scene.water.x_min
+    i0 = int(np.floor((v[:, 0].min() - margin - ox) / dx))
+    i1 = int(np.ceil((v[:, 0].max() + margin - ox) / dx))
+    j0 = int(np.floor((v[:, 1].min() - margin) / dx))
+    j1 = int(np.ceil((v[:, 1].max() + margin) / dx))
+    gi, gj = np.meshgrid(np.arange(i0, i1), np.arange(j0, j1), indexing="xy")
+    return ox + (gi.ravel() + 0.5) * dx, (gj.ravel() + 0.5) * dx
+
+
+def body_particles(scene: Scene, index: int):
+    """Two layers (wall_layers) of boundary particles inside a body's represented outline,
+    on the fluid lattice (so the fluid meets each face of a rectangle dx/2 outside it, as
+    at the walls): the lattice points inside the outline less than wall_layers dx from
+    it; m = rho0 dx^2."""
+    dx, f, w = scene.numerics.dx, scene.fluid, scene.water
+    v = represented_outline(scene, index)
+    x, y = _lattice_near(scene, v, 0.0)
+    keep = geometry.contains(v, x, y) & (geometry.distance(v, x, y) < wall_layers(scene.numerics) * dx)
+    x, y = x[keep], y[keep]
+    rho = np.where(y < w.depth, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
+                                                    scene.eos_b, f.gamma, f.gravity), f.reference_density)
+    return dict(x=x, y=y, rho=rho, mass=np.full(x.size, f.reference_density * dx**2))
+
+
+def _outside_bodies(scene: Scene, x, y):
+    """Fluid lattice points outside every body outline and at least dx/2 from it."""
+    ok = np.ones(x.size, dtype=bool)
+    half = 0.5 * scene.numerics.dx * (1.0 - 1e-9)
+    for k in range(len(scene.bodies)):
+        v = represented_outline(scene, k)
+        near = np.flatnonzero((x > v[:, 0].min() - half) & (x < v[:, 0].max() + half)
+                              & (y > v[:, 1].min() - half) & (y < v[:, 1].max() + half))
+        bad = geometry.contains(v, x[near], y[near]) | (geometry.distance(v, x[near], y[near]) < half)
+        ok[near[bad]] = False
+    return ok
+
+
+def blocks(scene: Scene) -> list:
+    """The scene's particles as (role, block): ("fluid", ...) outside every body, ("walls",
+    ...), ("body", ...) per body in scene order, ("paddle", ...) when it has a wavemaker;
+    each block a dict of x, y (m), rho (kg/m3) and mass (kg per m of width) arrays."""
+    fluid = fluid_block(scene)
+    if scene.bodies:
+        keep = _outside_bodies(scene, fluid["x"], fluid["y"])
+        fluid = {key: v[keep] for key, v in fluid.items()}
+    out = [("fluid", fluid), ("walls", tank_walls(scene))]
+    out += [("body", body_particles(scene, k)) for k in range(len(scene.bodies))]
+    if scene.wavemaker is not None:
+        out.append(("paddle", paddle(scene)))
+    return out
+
+
+# bytes per particle of a Model: the particles' float and integer fields and their sort
+# scratch (2 x (13 float64 + 2 int64)), the rates, pressure and step-limit arrays (9 float64),
+# the boundary sums (6 float64), four int64 indices, a neighbour list of about 48 int32 and
+# two int8 flags; each snapshot kept in memory until the run ends adds 6 float64
+MODEL_BYTES = 2 * (13 * 8 + 2 * 8) + 9 * 8 + 6 * 8 + 4 * 8 + 48 * 4 + 2
+SNAPSHOT_BYTES = 6 * 8
+
+
+def estimate(scene: Scene) -> dict:
+    """What a run of the scene would need, from its geometry alone (nothing allocated):
+    particles, memory (bytes), the time step (s) and steps of the run, and what limits dt
+    (the CFL number on c0, or a mooring line's stiffness)."""
+    t, n, w = scene.tank, scene.numerics, scene.water
+    dx = n.dx
+    th = wall_layers(n) * dx
+    fluid = round((w.x_max - w.x_min) / dx) * round(w.depth / dx)
+    for b in scene.bodies:
+        v = np.asarray(b.outline(), dtype=float)
+        inside = max(0.0, min(v[:, 1].max(), w.depth) - max(v[:, 1].min(), 0.0))
+        fluid -= int(inside * (v[:, 0].max() - v[:, 0].min()) / dx**2)
+    walls = (t.length + 2 * th) * th / dx**2 + 2 * th * t.height / dx**2
+    paddle_n = th * t.height / dx**2 if scene.wavemaker is not None else 0.0
+    bodies = sum(geometry.perimeter(np.asarray(b.outline(), dtype=float)) * wall_layers(n) / dx
+                 for b in scene.bodies)
+    total = int(max(fluid, 0) + walls + paddle_n + bodies)
+    dt = dt_cfl = n.cfl * n.h / scene.c0
+    limit = "the CFL number on c0"
+    for b in scene.bodies:
+        if not b.is_free:
+            continue
+        k = sum(ml.stiffness for ml in scene.moorings if ml.body == b.name)
+        if k > 0 and 0.1 * math.sqrt(b.mass / k) < dt:
+            dt = 0.1 * math.sqrt(b.mass / k)
+            limit = f"body {b.name!r}'s lines (dt <= 0.1 sqrt(M / sum k), M = {b.mass:.4g} kg/m, sum k = {k:.4g} N/m2)"
+    snaps = len(scene.output.snapshot_times)
+    return {"particles": total, "memory_bytes": total * (MODEL_BYTES + snaps * SNAPSHOT_BYTES),
+            "dt": dt, "dt_cfl": dt_cfl, "steps": int(math.ceil((scene.run.duration + n.relaxation_time) / dt)),
+            "dt_limit": limit}

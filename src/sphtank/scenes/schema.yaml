@@ -1,0 +1,268 @@
+# JSON Schema (written as YAML) of a sphtank scene: one case of the study.
+# Units are SI and stated once here, in each description.  Defaults are filled in
+# by sphtank.scenes when a key is absent.
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: sphtank scene
+type: object
+additionalProperties: false
+required: [name, tank, water, numerics, run]
+properties:
+  name:
+    type: string
+    pattern: "^[A-Za-z0-9_.-]+$"
+    description: case name, used in file names and provenance
+  description:
+    type: string
+    default: ""
+  tank:
+    type: object
+    additionalProperties: false
+    required: [length, height]
+    description: a 2D box, bed at y = 0, walls at x = 0 and x = length, open at the top
+    properties:
+      length: {type: number, exclusiveMinimum: 0, description: "inner length of the tank, m"}
+      height: {type: number, exclusiveMinimum: 0, description: "height of the side walls above the bed, m"}
+  water:
+    type: object
+    additionalProperties: false
+    required: [depth]
+    properties:
+      depth: {type: number, exclusiveMinimum: 0, description: "still water depth (height of the filled region above the bed), m"}
+      x_min: {type: number, minimum: 0, default: 0.0, description: "left end of the filled region, m"}
+      x_max: {type: number, exclusiveMinimum: 0, description: "right end of the filled region, m (default: tank length)"}
+  fluid:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      reference_density: {type: number, exclusiveMinimum: 0, default: 1000.0, description: "rho0, kg/m3"}
+      gravity: {type: number, minimum: 0, default: 9.81, description: "g, m/s2 (acts along -y)"}
+      gamma: {type: number, exclusiveMinimum: 1, default: 7.0, description: "Tait exponent (method.md 2.1)"}
+  numerics:
+    type: object
+    additionalProperties: false
+    required: [dx]
+    properties:
+      dx: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: "initial particle spacing, m"}
+      h_over_dx: {type: number, minimum: 1.0, maximum: 2.5, default: 1.5, description: "smoothing length over spacing (paper: 1.5)"}
+      sound_speed_coefficient: {type: number, minimum: 5, maximum: 100, default: 10.0,
+                                description: "c0 = coefficient * sqrt(g * depth) (method.md 2.3)"}
+      sound_speed_depth: {type: number, exclusiveMinimum: 0,
+                          description: "depth used in c0 and B, m (default: water.depth)"}
+      alpha: {type: number, minimum: 0, maximum: 1, default: 0.01, description: "Monaghan artificial viscosity alpha (method.md 3.3)"}
+      cfl: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.2, description: "Courant number C_CFL (method.md 7.8)"}
+      integrator: {enum: [predictor_corrector, symplectic, verlet], default: verlet,
+                   description: "time-stepping scheme (method.md 7.1-7.7)"}
+      verlet_reset_every: {type: integer, minimum: 2, default: 40, description: "Verlet: an Euler step every N steps (method.md 7.5)"}
+      xsph_epsilon: {type: number, minimum: 0, maximum: 1, default: 0.0, description: "XSPH velocity smoothing (method.md 3.6); 0 = off"}
+      density_diffusion: {type: number, minimum: 0, maximum: 1, default: 0.0,
+                          description: "delta-SPH density diffusion coefficient (Fourtakas et al. 2019 form; not in the paper); 0 = off"}
+      particle_mass:
+        enum: [hydrostatic, reference]
+        default: hydrostatic
+        description: >-
+          mass of the fluid, wall and paddle particles (ASSUMPTION; the paper does not say).
+          hydrostatic: m = rho(y) dx^2 with the initial hydrostatic density (2.6), so that every
+          particle's volume m/rho is its lattice cell; reference: m = rho0 dx^2 (SPHysics,
+          DualSPHysics), whose volumes are up to rho0 g d / c0^2 too small at the bed.
+          Body particles always have m = rho0 dx^2 (method.md Decisions).
+      negative_pressure:
+        enum: [near_boundaries, all, keep]
+        default: near_boundaries
+        description: >-
+          fluid pressure below zero in the momentum equation (3.2) (ASSUMPTION, not in the
+          paper). near_boundaries: a fluid particle with a wall, paddle or body particle
+          within 2h (+ the list skin) uses max(p, 0), so that a film one or two particles
+          thick over a body cannot go into tension (without it the film over a fixed top near
+          the SWL is tensile-unstable and the run stops); fluid elsewhere keeps its EOS
+          pressure. all: every fluid particle is clipped (a free surface then loses its
+          cohesion: surface particles drift to low density). keep: the EOS as written.
+          Probes and diagnostics report the EOS pressure in every mode.
+      boundary_correction:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: density correction of boundary particles (method.md 5, Decisions)
+        properties:
+          form: {enum: [mean_hydrostatic, shepard, complement, none], default: mean_hydrostatic,
+                 description: "mean_hydrostatic = reading (B) 5.7; shepard = 5.2-5.3; complement = reading (A) 5.6"}
+          beta: {type: number, minimum: 0, maximum: 1, default: 0.8, description: "weight of the fluid estimate (5.4)"}
+          free_bodies:
+            type: boolean
+            default: false
+            description: >-
+              apply the correction to the particles of free bodies too (ASSUMPTION, measured: with
+              it a free box's heave on the compressible water gains energy at alpha = 0.01; without,
+              they keep their continuity density and the floor rho0)
+      cells_per_support: {type: integer, enum: [1, 2], default: 2,
+                          description: "neighbour cells per kernel support 2h (1: cells 2h, 3x3 scan; 2: cells h, 5x5 scan)"}
+      density_bound: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1,
+                      description: "guard: a fluid density deviation |rho/rho0 - 1| beyond this stops the run"}
+      relaxation_time: {type: number, minimum: 0, maximum: 100,
+                        description: "s of damped settling of the fluid before t = 0, walls, paddle and bodies held (water at rest across the tank only); absent or 0: none"}
+      relaxation_tau: {type: number, exclusiveMinimum: 0, maximum: 100,
+                       description: "s, the settling's velocity damping time constant; absent: 0.3"}
+  run:
+    type: object
+    additionalProperties: false
+    required: [duration]
+    properties:
+      duration: {type: number, exclusiveMinimum: 0, description: "simulated time, s"}
+      max_steps: {type: integer, minimum: 1, description: "stop after this many steps (benchmarks)"}
+  output:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      every: {type: number, exclusiveMinimum: 0, default: 0.02, description: "interval of gauge, probe and diagnostic output, s"}
+      snapshot_times: {type: array, items: {type: number, minimum: 0}, default: [],
+                       description: "times of particle snapshots written to fields.nc, s"}
+      snapshot_every: {type: number, exclusiveMinimum: 0, description: "interval of particle snapshots, s (adds to snapshot_times)"}
+      checkpoint_every: {type: number, minimum: 0, default: 2.0,
+                         description: "simulated time between checkpoints of `sphtank run`, s (0 = none); a rerun resumes from the last"}
+      progress_every: {type: number, exclusiveMinimum: 0, maximum: 50, default: 5,
+                       description: "log a progress line every this many percent"}
+      probe_correction:
+        enum: [none, hydrostatic]
+        description: >-
+          pressure probes: none (absent: none), the plain fluid-only Shepard average;
+          hydrostatic, each neighbour's pressure carried to the probe's height first
+          (method.md 5.3 at a point; kernels.interpolate.probe_pressure)
+  wavemaker:
+    type: object
+    additionalProperties: false
+    required: [x]
+    description: a paddle of two layers of moving boundary particles (method.md 8.1-8.6)
+    properties:
+      type: {enum: [piston, flap], default: piston, description: "piston (translating) or flap (hinged)"}
+      x: {type: number, exclusiveMinimum: 0, description: "rest position of the paddle face, m; the water starts here"}
+      hinge_height: {type: number, minimum: 0, default: 0.0, description: "flap: hinge height above the bed, m (below it the paddle is a fixed wall)"}
+      motion_file: {type: string, description: "paddle motion from a file: time (s) and displacement (m, piston) or angle (rad, flap) per line; relative to the scene file"}
+      wave_height: {type: number, exclusiveMinimum: 0, description: "target wave height H, m"}
+      wave_period: {type: number, exclusiveMinimum: 0, description: "wave period T, s"}
+      stroke: {type: number, exclusiveMinimum: 0, description: "paddle stroke S0 (peak to peak), m; default Biesel's H / m1 (8.2)"}
+      second_order: {type: boolean, default: true, description: "add Madsen's second-order term (8.4)"}
+      ramp_periods: {type: number, minimum: 0, default: 2.0, description: "smoothstep ramp length in periods (8.6)"}
+      phase: {type: number, default: 0.0, description: "paddle phase delta, rad"}
+      periods: {type: number, exclusiveMinimum: 0, description: "piston: generate this many periods, then ramp down (a finite wave train); default: no end"}
+      absorption:
+        type: object
+        additionalProperties: false
+        description: active wave absorption of the piston after the ramp (docs/method.md 8.7-8.17)
+        properties:
+          enabled: {type: boolean, default: true}
+          controller: {enum: [resonant, plain], default: resonant, description: "resonant: eta_R filtered by a resonator at the wave's frequency and compensated there for the gauge's distance, the paddle's near field and the filters' lag (8.14-8.17); plain: (8.7-8.8) unfiltered, which reflects about a third of an incoming T = 1 s wave"}
+          gauge_offset: {type: number, exclusiveMinimum: 0, description: "distance of the absorption gauge's centre from the paddle's rest face, m (default 5 dx)"}
+          gauge_width: {type: number, minimum: 0, description: "the gauge is the mean surface elevation over this width around its centre, m (default h; 0: one point)"}
+          gain: {enum: [frequency, shallow], default: frequency, description: "plain controller: omega/m1(kd) (exact for the paddle's frequency) or sqrt(g/d) (8.8); the resonant one takes omega/m1"}
+          drift_periods: {type: number, exclusiveMinimum: 0, default: 4.0, description: "drift correction time constant, periods"}
+          limit_acceleration: {type: number, exclusiveMinimum: 0, default: 2.0, description: "limit on the correction's acceleration, times the theoretical maximum (8.11)"}
+          bandwidth: {type: number, minimum: 0.05, maximum: 1.0, default: 0.3, description: "damping ratio of the resonator (8.14): wider answers a changing reflection sooner, narrower leaves other frequencies and the acoustic band further out"}
+          filter_order: {type: integer, minimum: 0, maximum: 4, default: 1, description: "first-order low-pass stages on eta_R before the resonator (8.14)"}
+          filter_cutoff: {type: number, minimum: 2, maximum: 50, default: 12.0, description: "corner frequency of each low-pass stage, times the wave frequency (8.14)"}
+  damping:
+    type: object
+    additionalProperties: false
+    required: [x_start, length]
+    description: damping (sponge) zone at the downstream end (method.md 8.12)
+    properties:
+      x_start: {type: number, exclusiveMinimum: 0, description: "start of the zone, m"}
+      length: {type: number, exclusiveMinimum: 0, description: "length L over which the damping rises to full, m"}
+      strength: {type: number, exclusiveMinimum: 0, default: 10.0, description: "beta_max, 1/s"}
+  bodies:
+    type: array
+    default: []
+    description: rigid bodies of two layers of boundary particles inside their outline (method.md 4, 6)
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, center]
+      properties:
+        name: {type: string}
+        shape: {enum: [rectangle, polygon], default: rectangle,
+                description: "rectangle (width, height) or polygon (vertices)"}
+        center: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+                 description: "(x, y), m: the rectangle's centre, or the origin of a polygon's vertices"}
+        width: {type: number, exclusiveMinimum: 0, description: "rectangle: length along x, m"}
+        height: {type: number, exclusiveMinimum: 0, description: "rectangle: height along y, m"}
+        vertices:
+          type: array
+          minItems: 3
+          items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+          description: "polygon: vertices (x, y) relative to center, m, in order around the outline"
+        motion: {enum: [fixed, free], default: fixed,
+                 description: "fixed, or free in the degrees of freedom `dofs` (with or without moorings)"}
+        dofs:
+          type: array
+          items: {enum: [sway, heave, roll]}
+          uniqueItems: true
+          default: [sway, heave, roll]
+          description: "free body: the degrees of freedom that move (the others are locked)"
+        density: {type: number, exclusiveMinimum: 0,
+                  description: "homogeneous body: density, kg/m3 (mass and inertia from the outline, per m width)"}
+        mass: {type: number, exclusiveMinimum: 0, description: "mass per unit width, kg/m (instead of density)"}
+        inertia: {type: number, exclusiveMinimum: 0,
+                  description: "moment of inertia about the centre of gravity per unit width, kg m2/m (with mass)"}
+        center_of_gravity: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+                            description: "(x, y), m; default: the centroid of the outline"}
+  moorings:
+    type: array
+    default: []
+    description: >-
+      mooring lines: each a tension-only linear spring from a fairlead on a body to a fixed
+      anchor, T = max(0, T0 + k (l - l_initial)) + c dl/dt when taut (method.md Decisions)
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, body, fairlead, stiffness]
+      properties:
+        name: {type: string}
+        body: {type: string, description: "name of a free body"}
+        fairlead: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+                   description: "(x, y) of the attachment point at the initial position, m"}
+        anchor: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+                 description: "(x, y) of the fixed anchor, m (or give angle)"}
+        angle:
+          type: number
+          exclusiveMinimum: 0
+          exclusiveMaximum: 180
+          description: >-
+            instead of anchor: the line runs from the fairlead down to the bed at this
+            angle from the +x axis measured clockwise, degrees (120: down to seaward at 60
+            degrees from the bed; 60: down to leeward)
+        stiffness: {type: number, exclusiveMinimum: 0, description: "kt, N/m per m width"}
+        pretension:
+          oneOf: [{enum: [auto]}, {type: number, minimum: 0}]
+          default: auto
+          description: >-
+            T0 at the initial length, N/m; auto: the pretensions of all auto lines of
+            the body balance its weight, buoyancy and buoyancy moment in still water
+        damping: {type: number, minimum: 0, default: 0.0, description: "linear line damping c, N s/m per m width"}
+  probes:
+    type: array
+    default: []
+    description: pressure probes (fluid-only Shepard interpolation at a point)
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, x, y]
+      properties:
+        name: {type: string}
+        x: {type: number, description: "m"}
+        y: {type: number, description: "m"}
+        body:
+          type: string
+          description: >-
+            a rectangle body whose surface the probe sits on: the point keeps its place
+            relative to the outline the particles represent (scaled about it)
+  gauges:
+    type: array
+    default: []
+    description: free-surface gauges (elevation above the still water level at x)
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, x]
+      properties:
+        name: {type: string}
+        x: {type: number, description: "m"}

@@ -1,0 +1,129 @@
+"""Wave calibration in the empty tank (NOTES.md, case 2): tune the piston stroke until
+the wave height at the structure's position equals the target.
+
+Each run measures the first-harmonic height H1 at x_target over the steady periods
+(after the ramp, the travel of the wave group to the gauge and two more periods) and
+rescales the stroke by H / H1; it stops within `tolerance` or after `max_runs` runs.
+The reflection of the empty tank (damping zone) is measured by Goda & Suzuki's
+two-point method on gauges a quarter wavelength apart around x_target.
+"""
+from __future__ import annotations
+
+import json
+import logging
+import math
+from pathlib import Path
+
+import numpy as np
+
+from sphtank import scenes
+from sphtank.analysis.harmonics import harmonic
+from sphtank.analysis.reflection import goda_suzuki
+from sphtank.provenance import provenance
+from sphtank.output.netcdf import write_text
+from sphtank.simulation import Seconds, Simulation, TimeSeriesWriter
+from sphtank.solver.model import Model
+from sphtank.theory import linear_waves
+
+log = logging.getLogger("sphtank")
+
+
+def steady_window(scene, x_target):
+    """(t0, t1) of steady waves at x_target (s): ramp + travel at Cg + 2 periods, to the end."""
+    wm = scene.wavemaker
+    cg = linear_waves.group_speed(wm.wave_period, scene.water.depth)
+    t0 = wm.ramp_periods * wm.wave_period + (x_target - wm.x) / cg + 2.0 * wm.wave_period
+    t1 = scene.run.duration
+    if t1 - t0 < 5.0 * wm.wave_period:
+        raise scenes.SceneError(
+            f"run.duration = {t1!r}: too short to calibrate at x = {x_target!r}; steady waves start "
+            f"at {t0:.2f} s and five periods are needed: must be >= {t0 + 5 * wm.wave_period:.2f} s")
+    return t0, t1
+
+
+def calibrate(scene, x_target, tolerance=0.02, max_runs=4, out_dir=None):
+    """Calibrate the stroke of scene's wavemaker for H at x_target (m).  Returns a dict
+    (also written as calibration.json in out_dir when given)."""
+    wm = scene.wavemaker
+    if wm is None:
+        raise scenes.SceneError("wavemaker: missing; a calibration needs a wavemaker scene")
+    if out_dir is None:
+        import tempfile
+        out_dir = tempfile.mkdtemp(prefix="sphtank-calibration-")
+    depth = scene.water.depth
+    L = linear_waves.wavelength(wm.wave_period, depth)
+    x_last = scene.tank.length - 0.25 * L  # the second gauge stands L/4 behind the target
+    if not wm.x < x_target < x_last:
+        raise scenes.SceneError(
+            f"calibration x_target (--at; config.yaml calibration.x_target) = {x_target!r} m: it and the "
+            f"gauge L/4 = {0.25 * L:.4g} m behind it must stand in the water, between the paddle "
+            f"(wavemaker.x = {wm.x!r}) and the end wall "
+            f"(tank.length = {scene.tank.length!r}); must be > {wm.x!r} and < {x_last:.4g}")
+    t0, t1 = steady_window(scene, x_target)
+    gauges = [scenes.Gauge("target", x_target), scenes.Gauge("quarter", x_target + 0.25 * L)]
+    stroke = wm.stroke or linear_waves.piston_stroke(wm.wave_height, wm.wave_period, depth)
+    runs = []
+    for r in range(max_runs):
+        sc = scenes.replace(scene, wavemaker={"stroke": stroke}, output={"snapshot_times": []})
+        model = Model(sc)
+        sim = Simulation(model, stop_time=sc.run.duration)
+        writer = TimeSeriesWriter(model, Path(out_dir) / f"run{r}.nc", Seconds(sc.output.every),
+                                  gauges=gauges, probes=())
+        sim.outputs["series"] = writer
+        sim.run()
+        ds = writer.dataset()
+        t = ds.time.values
+        fit = harmonic(t, ds.elevation.sel(gauge="target").values, wm.wave_period, window=(t0, t1))
+        h1 = 2.0 * float(fit.amplitude[0])
+        sep = goda_suzuki(t, ds.elevation.sel(gauge="target").values,
+                          ds.elevation.sel(gauge="quarter").values, x_target, x_target + 0.25 * L,
+                          wm.wave_period, depth, window=(t0, t1))
+        runs.append({"run": r, "stroke_m": stroke, "height_m": h1, "steps": model.steps,
+                     "wall_s": round(sim.wall_time, 1), "reflection_coefficient": sep.reflection_coefficient,
+                     "incident_height_m": sep.incident_height})
+        log.info(f"calibration run {r}: stroke {stroke:.5f} m -> H1 = {h1:.5f} m "
+                 f"(target {wm.wave_height} m), K_R = {sep.reflection_coefficient:.3f}")
+        if abs(h1 / wm.wave_height - 1.0) <= tolerance:
+            break
+        stroke *= wm.wave_height / h1
+    last = runs[-1]
+    result = {
+        "case": scene.name, "wave_height_target_m": wm.wave_height, "wave_period_s": wm.wave_period,
+        "depth_m": depth, "x_target_m": x_target, "window_s": [t0, t1], "tolerance": tolerance,
+        "stroke_m": last["stroke_m"], "height_achieved_m": last["height_m"],
+        "converged": abs(last["height_m"] / wm.wave_height - 1.0) <= tolerance,
+        "biesel_stroke_m": linear_waves.piston_stroke(wm.wave_height, wm.wave_period, depth),
+        "reflection_coefficient": last["reflection_coefficient"], "runs": runs,
+        "dx_m": scene.numerics.dx, "scene_hash": scene.hash(),
+        "provenance": {k: v for k, v in provenance().items()},
+    }
+    write_text(json.dumps(result, indent=2) + "\n", Path(out_dir) / "calibration.json")
+    if not math.isfinite(result["height_achieved_m"]) or not np.isfinite(result["reflection_coefficient"]):
+        raise RuntimeError(f"calibration of {scene.name} produced non-finite results: {runs}")
+    return result
+
+
+def calibration_scene(base_doc, period, height, x_target, numerics=None, name=None, overrides=None):
+    """The empty tank for a wave (T in s, H in m) from a base scene document: a tank long
+    enough for x_target + one wavelength of water + a damping zone of 1.5 L (to the cm,
+    lengthened to a whole number of particle spacings of water behind the paddle), a
+    duration that holds six steady periods at x_target, the scene `overrides` (the structure
+    cases' absorbing paddle and integrator) and then the profile's numerics."""
+    doc = scenes.merge(scenes.merge(base_doc, overrides or {}), {"numerics": numerics or {}})
+    depth = doc["water"]["depth"]
+    L = float(linear_waves.wavelength(period, depth))
+    length = round(max(doc["tank"]["length"], x_target + 2.5 * L), 2)
+    paddle_x = doc["wavemaker"]["x"]
+    dx = doc["numerics"]["dx"]  # the water must fill whole cells (config): round up to them
+    length = round(paddle_x + math.ceil((length - paddle_x) / dx - 1e-6) * dx, 6)
+    t_steady = 2.0 * period * 2 + (x_target - paddle_x) / float(linear_waves.group_speed(period, depth))
+    doc = scenes.merge(doc, {
+        "name": name or f"waves_T{period:g}_H{height:g}",
+        "tank": {"length": length},
+        "wavemaker": {"wave_period": period, "wave_height": height},
+        "damping": {"x_start": round(length - 1.5 * L, 3), "length": round(1.5 * L, 3)},
+        "run": {"duration": round(t_steady + 6.0 * period, 2)},
+        "output": {"snapshot_times": []},
+        "gauges": [], "probes": []})
+    doc["water"].pop("x_max", None)
+    return scenes.from_dict(doc)

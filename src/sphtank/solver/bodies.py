@@ -1,0 +1,160 @@
+"""Free rigid bodies (sway, heave, roll) and their mooring lines (method.md 6, Decisions).
+
+The state of each free body is q = (X_G, Y_G, theta) and its rate v = (U, W, Omega):
+centre of gravity (m), roll angle (rad, anticlockwise positive) and their rates.  Each
+step the load of the body's particles (6.1-6.2), its weight and the line tensions give
+    M dV/dt = F + M g + F_moor,   I_G dOmega/dt = M_G + M_moor        (6.3)
+and the body is advanced by the same scheme as the fluid (the update formulas of
+integrator.py, applied to q and v), then its particles are placed by exact rotation
+about the centre of gravity (6.4-6.5).  Locked degrees of freedom keep zero rate.
+Only scenes with a free body build this; a fixed body costs nothing here.
+
+These are a few numbers per body: Python holds them; the particles are touched only by
+the kernels of kernels/body.py.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sphtank.solver.kernels.body import body_accelerations, line_loads, moving_body_loads, place_body_particles
+from sphtank.solver.kinds import BODY
+
+DOF_NAMES = ("sway", "heave", "roll")
+
+
+class RigidBodies:
+    def __init__(self, scene, particles):
+        self.scene = scene
+        self.members = [k for k, b in enumerate(scene.bodies) if b.is_free]
+        nb = len(self.members)
+        self.n = nb
+        self.names = [scene.bodies[k].name for k in self.members]
+        self.mass = np.array([scene.bodies[k].mass for k in self.members], dtype=float)
+        self.inertia = np.array([scene.bodies[k].inertia for k in self.members], dtype=float)
+        self.gravity = scene.fluid.gravity
+        self.free = np.array([[1.0 if d in scene.bodies[k].dofs else 0.0 for d in DOF_NAMES]
+                              for k in self.members]).reshape(nb, 3)
+        self.q0 = np.array([[*scene.bodies[k].center_of_gravity, 0.0] for k in self.members]).reshape(nb, 3)
+        self.q = self.q0.copy()
+        self.v = np.zeros((nb, 3))
+        self.q_o = np.zeros((nb, 3))  # start-of-step state (two-stage schemes)
+        self.v_o = np.zeros((nb, 3))
+        self.v_old = np.zeros((nb, 3))  # Verlet: v^{n-1}
+        self.acc = np.zeros((nb, 3))
+        self.loads = np.zeros((nb, 3))  # hydrodynamic Fx, Fy (N/m), M about G (N m/m)
+        self.slot_of_kind = np.full(len(scene.bodies), -1, dtype=np.int64)
+        for s, k in enumerate(self.members):
+            self.slot_of_kind[k] = s
+        # mooring lines, fairleads in body axes (offset from G at theta = 0)
+        lines = [ml for ml in scene.moorings]
+        slot_of_name = {scene.bodies[k].name: s for s, k in enumerate(self.members)}
+        self.line_names = [ml.name for ml in lines]
+        self.line_body = np.array([slot_of_name[ml.body] for ml in lines], dtype=np.int64)
+        self.line_anchor = np.array([ml.anchor for ml in lines], dtype=float).reshape(-1, 2)
+        self.line_local = (np.array([ml.fairlead for ml in lines], dtype=float).reshape(-1, 2)
+                           - self.q0[self.line_body, :2])
+        self.line_k = np.array([ml.stiffness for ml in lines], dtype=float)
+        self.line_c = np.array([ml.damping for ml in lines], dtype=float)
+        self.line_t0 = np.array([ml.pretension for ml in lines], dtype=float)
+        self.line_l0 = np.array([ml.initial_length for ml in lines], dtype=float)
+        self.tension = np.zeros(len(lines))
+        self.has_lines = len(lines) > 0
+        self._line_loads = np.zeros((nb, 3))  # (Fx, Fy, M about G) of the lines on each body
+        # the stiffest line limits the step: dt <= 0.1 sqrt(M / k) per body
+        self.dt_limit = math.inf
+        for s in range(nb):
+            k_sum = self.line_k[self.line_body == s].sum()
+            if k_sum > 0:
+                self.dt_limit = min(self.dt_limit, 0.1 * math.sqrt(self.mass[s] / k_sum))
+                r2 = np.sum(self.line_local[self.line_body == s] ** 2, axis=1)
+                kr = float((self.line_k[self.line_body == s] * r2).sum())
+                if kr > 0 and self.free[s, 2]:
+                    self.dt_limit = min(self.dt_limit, 0.1 * math.sqrt(self.inertia[s] / kr))
+        self.index = np.zeros(0, dtype=np.int64)
+        self.slot = np.zeros(0, dtype=np.int64)
+        self.refresh_index(particles)
+        # body axes of each particle: its offset from G at theta = 0
+        p = particles
+        p.x_ref[self.index] = p.x[self.index] - self.q0[self.slot, 0]
+        p.y_ref[self.index] = p.y[self.index] - self.q0[self.slot, 1]
+
+    # ------------------------------------------------------------ bookkeeping
+    def refresh_index(self, p):
+        """The free bodies' particles and their body slots (after every sort)."""
+        body = p.kind - BODY
+        mine = np.flatnonzero(body >= 0)
+        slots = self.slot_of_kind[body[mine]]
+        keep = slots >= 0
+        self.index = mine[keep]
+        self.slot = slots[keep]
+
+    def line_forces(self):
+        """Tension of each line (into self.tension) and the resulting (Fx, Fy, M about G)
+        on each body (kernels.body.line_loads; mooring.tension is the same law over arrays)."""
+        if self.has_lines:
+            line_loads(self.q, self.v, self.line_body, self.line_local, self.line_anchor, self.line_l0,
+                       self.line_t0, self.line_k, self.line_c, self.tension, self._line_loads)
+        return self._line_loads
+
+    # ------------------------------------------------------------ dynamics
+    def accelerate(self, m):
+        """Accelerations from the current rates of the body particles (6.1-6.3): two
+        kernels and no array made, once per rate evaluation."""
+        p = m.p
+        moving_body_loads(self.index, self.slot, p.x, p.y, m.ax, m.ay, p.mass, self.q, self.loads)
+        body_accelerations(self.loads, self.line_forces(), self.mass, self.inertia, self.gravity,
+                           self.free, self.acc)
+
+    def save(self):
+        self.q_o[:] = self.q
+        self.v_o[:] = self.v
+
+    def euler_from(self, dt):
+        """q = q_o + dt v (current v), v = v_o + dt a: the two-stage predictor and the
+        SPHysics corrector, as for the fluid (7.1-7.3, 6.7)."""
+        self.q[:] = self.q_o + dt * self.v
+        self.v[:] = self.v_o + dt * self.acc
+
+    def symplectic(self, dt):
+        """v = v^n + dt a^{n+1/2}, q = q^n + dt (v^n + v^{n+1}) / 2   (7.7, 6.8)."""
+        u = self.v_o + dt * self.acc
+        self.q[:] = self.q_o + 0.5 * dt * (self.v_o + u)
+        self.v[:] = u
+
+    def verlet(self, dt, euler):
+        """q^{n+1} = q^n + dt v^n + dt^2 a^n / 2, v^{n+1} = v^{n-1} + 2 dt a^n (7.4), or the
+        Euler step v^{n+1} = v^n + dt a^n (7.5)."""
+        v_n = self.v.copy()
+        self.q += dt * v_n + 0.5 * dt * dt * self.acc
+        self.v[:] = v_n + dt * self.acc if euler else self.v_old + 2.0 * dt * self.acc
+        self.v_old[:] = v_n
+
+    def place(self, p):
+        """Body particles at the rigid position of the current state (6.5)."""
+        place_body_particles(self.index, self.slot, p.x_ref, p.y_ref, self.q, self.v, p.x, p.y, p.vx, p.vy)
+
+    def problem(self, tank):
+        """A description of what went wrong with a body, or None: a non-finite state, or a
+        centre of gravity that left the tank."""
+        for s in range(self.n):
+            if not np.all(np.isfinite(self.q[s])) or not np.all(np.isfinite(self.v[s])):
+                return f"body {self.names[s]!r}: its state is not finite (q = {self.q[s]}, v = {self.v[s]})"
+            x, y = self.q[s, 0], self.q[s, 1]
+            if not (0.0 < x < tank.length and 0.0 < y < tank.height + tank.length):
+                return f"body {self.names[s]!r}: its centre of gravity left the tank at (x, y) = ({x:.4f}, {y:.4f}) m"
+        return None
+
+    # ------------------------------------------------------------ checkpoints
+    STATE = ("q", "v", "q_o", "v_o", "v_old", "acc", "loads", "tension")
+
+    def state(self):
+        return {k: getattr(self, k).copy() for k in self.STATE}
+
+    def load_state(self, st):
+        for k, v in st.items():
+            getattr(self, k)[...] = v
+
+
+__all__ = ["RigidBodies", "DOF_NAMES"]

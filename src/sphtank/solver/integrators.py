@@ -1,0 +1,168 @@
+"""Time-stepping schemes (method.md 7.1-7.7) and the variable time step (7.8-7.11).
+
+Each scheme is a recipe over the rate evaluation ``model.evaluate()``: the whole
+step of each is readable in one method below.  Free rigid bodies (bodies.py) are advanced
+by the same formulas as the fluid, on their centre of gravity and roll angle.  The update kernels move fluid
+particles only; boundary particles get their density from continuity, the
+correction of method.md 5 and the floor rho >= rho0, and their positions from
+their kinematics (fixed walls never move).
+"""
+from __future__ import annotations
+
+import math
+
+from numba import njit, prange
+
+from sphtank.solver.kinds import FLUID
+
+
+@njit(cache=True, parallel=True)
+def save_state(x, y, vx, vy, rho, xo, yo, vxo, vyo, rho_o):
+    """Copy the start-of-step state."""
+    for i in prange(x.shape[0]):
+        xo[i] = x[i]
+        yo[i] = y[i]
+        vxo[i] = vx[i]
+        vyo[i] = vy[i]
+        rho_o[i] = rho[i]
+
+
+@njit(cache=True, parallel=True)
+def euler_from(kind, dt, x, y, vx, vy, rho, xo, yo, vxo, vyo, rho_o, ax, ay, drho, xsx, xsy):
+    """phi = phi_o + dt Phi with the position rate taken at the current velocity:
+    the SPHysics predictor (dt/2, current = start state) and corrector (dt, current =
+    predicted state), whose final phi^{n+1} = 2 phi^{n+1/2} - phi^n   (7.1-7.3)."""
+    for i in prange(x.shape[0]):
+        if kind[i] == FLUID:
+            x[i] = xo[i] + dt * (vx[i] + xsx[i])
+            y[i] = yo[i] + dt * (vy[i] + xsy[i])
+            vx[i] = vxo[i] + dt * ax[i]
+            vy[i] = vyo[i] + dt * ay[i]
+        rho[i] = rho_o[i] + dt * drho[i]
+
+
+@njit(cache=True, parallel=True)
+def symplectic_correct(kind, dt, x, y, vx, vy, rho, xo, yo, vxo, vyo, rho_o, ax, ay, drho, xsx, xsy):
+    """DualSPHysics symplectic corrector (7.7):  v = v^n + dt F^{n+1/2},
+    r = r^n + dt (v^n + v^{n+1})/2,  rho = rho^n (2 - eps)/(2 + eps), eps = -(D/rho)^{n+1/2} dt."""
+    for i in prange(x.shape[0]):
+        e = -drho[i] / rho[i] * dt
+        rho[i] = rho_o[i] * (2.0 - e) / (2.0 + e)
+        if kind[i] == FLUID:
+            ux = vxo[i] + dt * ax[i]
+            uy = vyo[i] + dt * ay[i]
+            x[i] = xo[i] + dt * (0.5 * (vxo[i] + ux) + xsx[i])
+            y[i] = yo[i] + dt * (0.5 * (vyo[i] + uy) + xsy[i])
+            vx[i] = ux
+            vy[i] = uy
+
+
+@njit(cache=True, parallel=True)
+def verlet_update(kind, dt, euler, x, y, vx, vy, rho, vx_old, vy_old, rho_old, ax, ay, drho, xsx, xsy):
+    """Verlet (7.4): v^{n+1} = v^{n-1} + 2 dt F^n, r^{n+1} = r^n + dt v^n + dt^2 F^n / 2,
+    rho^{n+1} = rho^{n-1} + 2 dt D^n; with euler = True the decoupling step (7.5)
+    v^{n+1} = v^n + dt F^n, rho^{n+1} = rho^n + dt D^n.  The *_old arrays hold the
+    n-1 state and are advanced to n."""
+    for i in prange(x.shape[0]):
+        r = rho[i]
+        if euler:
+            rho[i] = r + dt * drho[i]
+        else:
+            rho[i] = rho_old[i] + 2.0 * dt * drho[i]
+        rho_old[i] = r
+        if kind[i] == FLUID:
+            ux = vx[i]
+            uy = vy[i]
+            x[i] += dt * (ux + xsx[i]) + 0.5 * dt * dt * ax[i]
+            y[i] += dt * (uy + xsy[i]) + 0.5 * dt * dt * ay[i]
+            if euler:
+                vx[i] = ux + dt * ax[i]
+                vy[i] = uy + dt * ay[i]
+            else:
+                vx[i] = vx_old[i] + 2.0 * dt * ax[i]
+                vy[i] = vy_old[i] + 2.0 * dt * ay[i]
+            vx_old[i] = ux
+            vy_old[i] = uy
+
+
+def stable_dt(cfl, h, fmax, cmax, mumax):
+    """dt = C_CFL min( min sqrt(h/|f|), h / (c_max + max |mu|) )   (7.8-7.10), s."""
+    dt_f = math.sqrt(h / fmax) if fmax > 0.0 else math.inf
+    dt_cv = h / (cmax + mumax)
+    return cfl * min(dt_f, dt_cv)
+
+
+def _half_step(m, dt):
+    """The shared first stage of both two-evaluation schemes: save phi^n, predict
+    phi^{n+1/2} = phi^n + (dt/2) Phi^n (7.1 = 7.6), close the density and evaluate there."""
+    p = m.p
+    save_state(p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old, p.vy_old, p.rho_old)
+    euler_from(p.kind, 0.5 * dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
+               p.vy_old, p.rho_old, *m.rates)
+    if m.bodies is not None:
+        m.bodies.save()
+        m.bodies.euler_from(0.5 * dt)
+    m.move_boundaries(m.time + 0.5 * dt)
+    m.close_density()
+    m.evaluate()
+    m.add_gravity()
+    m.accelerate_bodies()
+
+
+class PredictorCorrector:
+    """SPHysics predictor-corrector (7.1-7.3): two rate evaluations a step."""
+
+    evaluations = 2
+
+    def step(self, m, dt):
+        p = m.p
+        _half_step(m, dt)
+        euler_from(p.kind, dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
+                   p.vy_old, p.rho_old, *m.rates)
+        if m.bodies is not None:
+            m.bodies.euler_from(dt)
+        m.move_boundaries(m.time + dt)
+        m.close_density()
+
+
+class Symplectic:
+    """DualSPHysics symplectic position-Verlet (7.6-7.7): two rate evaluations a step."""
+
+    evaluations = 2
+
+    def step(self, m, dt):
+        p = m.p
+        _half_step(m, dt)
+        symplectic_correct(p.kind, dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
+                           p.vy_old, p.rho_old, *m.rates)
+        if m.bodies is not None:
+            m.bodies.symplectic(dt)
+        m.move_boundaries(m.time + dt)
+        m.close_density()
+
+
+class Verlet:
+    """Verlet (7.4-7.5): one rate evaluation a step, an Euler step every N steps."""
+
+    evaluations = 1
+
+    def __init__(self, reset_every):
+        self.reset_every = reset_every
+
+    def step(self, m, dt):
+        p = m.p
+        euler = m.steps == 0 or (m.steps % self.reset_every) == 0
+        verlet_update(p.kind, dt, euler, p.x, p.y, p.vx, p.vy, p.rho, p.vx_old, p.vy_old,
+                      p.rho_old, *m.rates)
+        if m.bodies is not None:
+            m.bodies.verlet(dt, euler)
+        m.move_boundaries(m.time + dt)
+        m.close_density()
+
+
+def make(numerics):
+    if numerics.integrator == "predictor_corrector":
+        return PredictorCorrector()
+    if numerics.integrator == "symplectic":
+        return Symplectic()
+    return Verlet(numerics.verlet_reset_every)

@@ -1,0 +1,103 @@
+"""Run guards and global diagnostics (serial passes over the particles)."""
+import numpy as np
+from numba import njit, prange
+
+from sphtank.solver.kinds import FLUID
+
+# guard codes
+OK, NOT_FINITE, LEFT_DOMAIN, THROUGH_WALL, DENSITY = 0, 1, 2, 3, 4
+
+
+GUARD_CHUNKS = 64
+
+
+@njit(cache=True, parallel=True)
+def guard(x, y, vx, vy, rho, kind, rho0, bound, x_lo, x_hi, y_lo, wall_tol, length, codes, where, values):
+    """First offending particle (lowest index) and what is wrong: (code, index, value);
+    chunks of particles are checked in parallel; codes, where, values are scratch arrays
+    of GUARD_CHUNKS entries.
+
+    NOT_FINITE: a NaN or inf in position, velocity or density (value: the field 0..4);
+    LEFT_DOMAIN: a fluid particle outside the walls' outer extent (value: x);
+    THROUGH_WALL: a fluid particle beyond a wall's first boundary layer (value: x or y);
+    DENSITY: a fluid particle with |rho/rho0 - 1| > bound (value: rho).
+    """
+    n = x.shape[0]
+    codes[:] = OK
+    for ch in prange(GUARD_CHUNKS):
+        for i in range(ch * n // GUARD_CHUNKS, (ch + 1) * n // GUARD_CHUNKS):
+            code, value = _check_one(i, x, y, vx, vy, rho, kind, rho0, bound, x_lo, x_hi, y_lo,
+                                     wall_tol, length)
+            if code != OK:
+                codes[ch] = code
+                where[ch] = i
+                values[ch] = value
+                break
+    for ch in range(GUARD_CHUNKS):
+        if codes[ch] != OK:
+            return codes[ch], where[ch], values[ch]
+    return OK, -1, 0.0
+
+
+@njit(cache=True, inline="always")
+def _check_one(i, x, y, vx, vy, rho, kind, rho0, bound, x_lo, x_hi, y_lo, wall_tol, length):
+    vals = (x[i], y[i], vx[i], vy[i], rho[i])
+    for f in range(5):
+        if not np.isfinite(vals[f]):
+            return NOT_FINITE, float(f)
+    if kind[i] != FLUID:
+        return OK, 0.0
+    if x[i] < x_lo or x[i] > x_hi or y[i] < y_lo:
+        return LEFT_DOMAIN, x[i]
+    if x[i] < -wall_tol or x[i] > length + wall_tol:
+        return THROUGH_WALL, x[i]
+    if y[i] < -wall_tol:
+        return THROUGH_WALL, y[i]
+    if abs(rho[i] / rho0 - 1.0) > bound:
+        return DENSITY, rho[i]
+    return OK, 0.0
+
+
+@njit(cache=True)
+def fluid_diagnostics(x, y, vx, vy, rho, mass, kind, g, rho0):
+    """Fluid mass (kg/m), kinetic energy, potential energy about y = 0 (J/m),
+    largest |rho/rho0 - 1|, largest speed (m/s), number of fluid particles."""
+    m_tot = 0.0
+    ke = 0.0
+    pe = 0.0
+    dev = 0.0
+    v2max = 0.0
+    n = 0
+    for i in range(x.shape[0]):
+        if kind[i] != FLUID:
+            continue
+        m = mass[i]
+        m_tot += m
+        v2 = vx[i] * vx[i] + vy[i] * vy[i]
+        ke += 0.5 * m * v2
+        if v2 > v2max:
+            v2max = v2
+        pe += m * g * y[i]
+        d = abs(rho[i] / rho0 - 1.0)
+        if d > dev:
+            dev = d
+        n += 1
+    return m_tot, ke, pe, dev, np.sqrt(v2max), n
+
+
+@njit(cache=True)
+def fluid_extent(x, y, kind):
+    """Smallest and largest x and largest y of a fluid particle (m): the surge front of a
+    dam break, the run-up or splash height; (nan, nan, nan) with no fluid."""
+    x_min = np.inf
+    x_max = -np.inf
+    y_max = -np.inf
+    for i in range(x.shape[0]):
+        if kind[i] != FLUID:
+            continue
+        x_min = min(x_min, x[i])
+        x_max = max(x_max, x[i])
+        y_max = max(y_max, y[i])
+    if x_max < x_min:
+        return np.nan, np.nan, np.nan
+    return x_min, x_max, y_max

@@ -1,0 +1,488 @@
+"""The pair loop: continuity, momentum with Monaghan viscosity, XSPH, and the
+fluid sums that the boundary density correction needs (method.md 3.1-3.6, 5).
+
+Gather form: particle i sums over its neighbours j and writes only its own rates,
+so every sum runs in the same (cell-sorted) order whatever the thread count and
+the results are bitwise identical on 1 and 2 threads.
+"""
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit, prange
+
+from sphtank.solver.kinds import BODY, FLUID
+
+# rows of the boundary-sum array bsum (fluid neighbours of a boundary particle)
+B_COUNT, B_RHO, B_Y, B_VW, B_MW, B_PW = range(6)
+N_BSUM = 6
+
+
+class Constants(NamedTuple):
+    """Everything a kernel needs that is not an array.  SI units."""
+
+    h: float  # smoothing length, m
+    inv_h: float
+    four_h2: float  # (2h)^2, m^2
+    ad: float  # alpha_D = 7/(4 pi h^2), 1/m^2
+    fc: float  # -5 alpha_D / h^2, gradient factor (1.4)
+    eta2: float  # 0.01 h^2, m^2 (3.4)
+    alpha: float  # artificial viscosity
+    rho0: float  # kg/m3
+    c0: float  # m/s
+    b: float  # Tait B, Pa
+    gamma: float
+    gx: float  # gravity vector, m/s2
+    gy: float
+    xsph: float  # XSPH epsilon (0 = off)
+    ddt: float  # delta-SPH density diffusion coefficient delta (0 = off)
+    ddt_c: float  # delta h c0 * 2, m^2/s
+    hydro_c: float  # rho0 g / c0^2, kg/m4 (hydrostatic part removed from the diffusion)
+    x0: float  # cell grid origin, m
+    y0: float
+    inv_s: float  # 1 / cell size, 1/m
+    ncx: int  # cells along x
+    ncy: int  # cells along y
+    span: int  # cells scanned either side (1: cells >= 2h, 2: cells >= h)
+    skin: float  # cell-list skin, m: particles move less than skin/2 between sorts
+
+
+@njit(cache=True, parallel=True)
+def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_start, cell_fluid, k,
+               ax, ay, drho, xsx, xsy, mu_max, bsum):
+    """Rates of every particle at the current state: the plain gather loop, kept as the
+    reference that the fast kernel (pair_rates) is tested against.
+
+    Fluid and body particles i:  d rho_i/dt = sum_j m_j v_ij . grad W_ij          (3.1)
+        d v_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad W_ij       (3.2-3.5)
+        (gravity is added by the caller; for body particles this is the force (6.1) / m_i)
+        XSPH drift  eps sum_j (m_j / rhobar_ij) (v_j - v_i) W_ij over fluid j     (3.6)
+        optional density diffusion between fluid particles (delta-SPH; not in the paper):
+            + delta h c0 sum_j 2 (rho_j - rho_i - rho0 g (y_i - y_j)/c0^2) (r_ji . grad W_ij)/(r^2 + eta^2) V_j
+    Boundary particles i: continuity from fluid and body neighbours only, plus the sums
+        over fluid neighbours used by the density correction (5.2-5.7) in bsum.
+    A boundary particle whose 2h block holds no fluid is skipped (all rates zero).
+    mu_max[i] = max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| for the time step (7.10).
+    """
+    n = x.shape[0]
+    ncx = k.ncx
+    ncy = k.ncy
+    span = k.span
+    for i in prange(n):
+        ki = kind[i]
+        c = cell_of[i]
+        cix = c // ncy
+        ciy = c - cix * ncy
+        ylo = max(ciy - span, 0)
+        yhi = min(ciy + span, k.ncy - 1)
+        xlo = max(cix - span, 0)
+        xhi = min(cix + span, ncx - 1)
+        moving = ki == FLUID or ki >= BODY
+        boundary = ki != FLUID
+        if ki != FLUID:
+            nfl = 0
+            for ix in range(xlo, xhi + 1):
+                for iy in range(ylo, yhi + 1):
+                    nfl += cell_fluid[ix * ncy + iy]
+            if nfl == 0 and ki < BODY:
+                ax[i] = 0.0
+                ay[i] = 0.0
+                drho[i] = 0.0
+                mu_max[i] = 0.0
+                for r in range(N_BSUM):
+                    bsum[r, i] = 0.0
+                continue
+        xi = x[i]
+        yi = y[i]
+        vxi = vx[i]
+        vyi = vy[i]
+        rhoi = rho[i]
+        pri = pr[i]
+        csi = cs[i]
+        a_x = 0.0
+        a_y = 0.0
+        d_rho = 0.0
+        s_x = 0.0
+        s_y = 0.0
+        mum = 0.0
+        b_n = 0.0
+        b_rho = 0.0
+        b_y = 0.0
+        b_vw = 0.0
+        b_mw = 0.0
+        b_pw = 0.0
+        for ix in range(xlo, xhi + 1):
+            col = ix * ncy
+            for j in range(cell_start[col + ylo], cell_start[col + yhi + 1]):
+                dx = xi - x[j]
+                dy = yi - y[j]
+                r2 = dx * dx + dy * dy
+                if r2 >= k.four_h2 or j == i:
+                    continue
+                kj = kind[j]
+                q = np.sqrt(r2) * k.inv_h
+                t = 1.0 - 0.5 * q
+                fw = k.fc * t * t * t  # (1/r) dW/dr  (1.4)
+                dvx = vxi - vx[j]
+                dvy = vyi - vy[j]
+                vdotr = dvx * dx + dvy * dy
+                mj = mass[j]
+                if moving:
+                    if not boundary:
+                        d_rho += mj * fw * vdotr
+                    if k.ddt > 0.0 and kj == FLUID and ki == FLUID:
+                        # delta-SPH with the hydrostatic part removed (Fourtakas et al. 2019)
+                        rhoj = rho[j]
+                        drt = rhoj - rhoi - k.hydro_c * dy
+                        d_rho -= k.ddt_c * drt * fw * r2 / (r2 + k.eta2) * mj / rhoj
+                    pij = pri + pr[j]
+                    mu = k.h * vdotr / (r2 + k.eta2)
+                    if vdotr < 0.0:
+                        pij -= k.alpha * (csi + cs[j]) * mu / (rhoi + rho[j])  # (3.3), means (3.5)
+                    if abs(mu) > mum:
+                        mum = abs(mu)
+                    coef = mj * pij * fw
+                    a_x -= coef * dx
+                    a_y -= coef * dy
+                    if k.xsph > 0.0 and kj == FLUID and ki == FLUID:
+                        wv = k.ad * t * t * t * t * (2.0 * q + 1.0) * 2.0 * mj / (rhoi + rho[j])
+                        s_x -= wv * dvx
+                        s_y -= wv * dvy
+                if boundary and (kj == FLUID or kj >= BODY):
+                    d_rho += mj * fw * vdotr
+                    if kj == FLUID:
+                        rhoj = rho[j]
+                        wij = k.ad * t * t * t * t * (2.0 * q + 1.0)
+                        vw = wij * mj / rhoj
+                        b_n += 1.0
+                        b_rho += rhoj
+                        b_y += y[j]
+                        b_vw += vw
+                        b_mw += wij * mj
+                        b_pw += (pr[j] * rhoj * rhoj + rhoj * (k.gx * dx + k.gy * dy)) * vw
+        ax[i] = a_x
+        ay[i] = a_y
+        drho[i] = d_rho
+        xsx[i] = k.xsph * s_x
+        xsy[i] = k.xsph * s_y
+        mu_max[i] = mum
+        bsum[B_COUNT, i] = b_n
+        bsum[B_RHO, i] = b_rho
+        bsum[B_Y, i] = b_y
+        bsum[B_VW, i] = b_vw
+        bsum[B_MW, i] = b_mw
+        bsum[B_PW, i] = b_pw
+
+
+@njit(cache=True, parallel=True)
+def count_pairs(x, y, cell_of, cell_start, k, out):
+    """Directed neighbour pairs within 2h per particle (for benchmarks)."""
+    n = x.shape[0]
+    ncx = k.ncx
+    ncy = k.ncy
+    span = k.span
+    for i in prange(n):
+        c = cell_of[i]
+        cix = c // ncy
+        ciy = c - cix * ncy
+        cnt = 0
+        for ix in range(max(cix - span, 0), min(cix + span, ncx - 1) + 1):
+            col = ix * ncy
+            for j in range(cell_start[col + max(ciy - span, 0)],
+                           cell_start[col + min(ciy + span, ncy - 1) + 1]):
+                dx = x[i] - x[j]
+                dy = y[i] - y[j]
+                if dx * dx + dy * dy < k.four_h2 and j != i:
+                    cnt += 1
+        out[i] = cnt
+
+
+@njit(cache=True)
+def step_limits(ax, ay, vx, vy, cs, mu_max, kind, gx, gy):
+    """Largest |f| over fluid (force per unit mass incl. gravity, 7.9), largest sound
+    speed, largest |mu| (7.10) and largest speed; adds gravity to the fluid in place."""
+    fmax = 0.0
+    cmax = 0.0
+    mmax = 0.0
+    vmax = 0.0
+    for i in range(ax.shape[0]):
+        if kind[i] == FLUID:
+            ax[i] += gx
+            ay[i] += gy
+            f2 = ax[i] * ax[i] + ay[i] * ay[i]
+            if f2 > fmax:
+                fmax = f2
+        if cs[i] > cmax:
+            cmax = cs[i]
+        if mu_max[i] > mmax:
+            mmax = mu_max[i]
+        v2 = vx[i] * vx[i] + vy[i] * vy[i]
+        if v2 > vmax:
+            vmax = v2
+    return np.sqrt(fmax), cmax, mmax, np.sqrt(vmax)
+
+
+# ----------------------------------------------------------------------------- fast kernel
+# Neighbour lists are padded (with the particle itself) to a multiple of LIST_PAD, the
+# number of float64 lanes in the pair loop's vectors: LLVM vectorises it 4 wide (AVX2, and
+# its default 256-bit vectors on AVX-512), so no list ends in a scalar remainder.  8 (the
+# float32 prototype's width) computed up to 7 zero pairs more per particle: 4 gives the same
+# rates bitwise and a step 0.91-0.96 of the time (README, Speed).
+LIST_PAD = 4
+FASTMATH = {"nnan", "ninf", "nsz", "arcp", "contract", "reassoc"}
+# The list kernels read j = nbr[i, jj] & INDEX_MASK: the mask tells LLVM that j is not
+# negative, which drops numba's wrap-around test and lets the vector gathers use 32-bit
+# indices (rates 2.8 -> 2.1 ms on the 43.8k still-water tank, 2 threads).
+INDEX_MASK = 0x7FFFFFFF
+
+
+@njit(cache=True, inline="always")
+def padded_length(cnt):
+    """The length of a neighbour list of cnt entries with its padding (LIST_PAD)."""
+    return ((cnt + LIST_PAD - 1) // LIST_PAD) * LIST_PAD
+
+
+@njit(cache=True, parallel=True)
+def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count, n_moving,
+                          near_boundary):
+    """Neighbour lists within the reach 2h + skin (Verlet lists), rebuilt at every sort.
+
+    nbr[i, :count[i]] are the neighbours j != i in cell-sorted order; the list is padded
+    with i itself up to a multiple of LIST_PAD (the self pair contributes exactly zero).
+    n_moving[i] counts the fluid and body neighbours (0: a boundary particle to skip).
+    near_boundary[i] = 1 for a fluid particle with a wall, paddle or body particle within
+    the reach (numerics.negative_pressure = near_boundaries), else 0.
+
+    The scan is branch-free: every candidate j is stored at the next free slot and the
+    slot advances only when j is inside the reach; the kinds (n_moving, near_boundary)
+    are read afterwards over the list alone.  In a developed flow the inside/outside
+    test is unpredictable, and the branch version spent most of its time in
+    mispredictions (8 ms against 5.4 ms for this one on 48k particles, 2 threads).  A
+    store past the row's end lands on its last slot, so a list is complete only when it
+    is shorter than the row: returns the longest list, and if that is not below
+    nbr.shape[1] the caller enlarges nbr and calls again."""
+    n = x.shape[0]
+    ncx = k.ncx
+    ncy = k.ncy
+    span = k.span
+    last = nbr.shape[1] - 1
+    longest = 0
+    for i in prange(n):
+        c = cell_of[i]
+        cix = c // ncy
+        ciy = c - cix * ncy
+        xi = x[i]
+        yi = y[i]
+        cnt = 0
+        mov = 0
+        bnd = 0
+        for ix in range(max(cix - span, 0), min(cix + span, ncx - 1) + 1):
+            col = ix * ncy
+            for j in range(cell_start[col + max(ciy - span, 0)],
+                           cell_start[col + min(ciy + span, ncy - 1) + 1]):
+                dx = xi - x[j]
+                dy = yi - y[j]
+                inside = np.int64((dx * dx + dy * dy < reach2) & (j != i))
+                nbr[i, min(cnt, last)] = j
+                cnt += inside
+        # the kinds over the finished list (about 28 entries) rather than over the ~60
+        # candidates of the scan: the same counts and flags in 0.73 of the build's time
+        for jj in range(min(cnt, last + 1)):
+            kj = kind[nbr[i, jj]]
+            mov += np.int64((kj == FLUID) | (kj >= BODY))
+            bnd |= np.int64(kj != FLUID)
+        count[i] = cnt
+        n_moving[i] = mov
+        near_boundary[i] = bnd if kind[i] == FLUID else 0
+        if cnt <= last:
+            for q in range(cnt, min(padded_length(cnt), last + 1)):
+                nbr[i, q] = i
+        longest = max(longest, cnt)
+    return longest
+
+
+@njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
+def _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, nb, k):
+    """Continuity, momentum and a bound on |mu|max of a fluid or body particle over its
+    padded neighbour list, branch-free so that it vectorises (3.1-3.5).
+
+    A max-reduction does not vectorise, so |mu|max (7.10) is bounded by the 8-norm
+    (sum_j mu^8)^(1/8) over the neighbours: never below the max and at most
+    N^(1/8) = 1.5 times it for N = 30 neighbours (a slightly shorter, safe dt)."""
+    xi = x[i]
+    yi = y[i]
+    vxi = vx[i]
+    vyi = vy[i]
+    rhoi = rho[i]
+    pri = pr[i]
+    csi = cs[i]
+    d_rho = 0.0
+    a_x = 0.0
+    a_y = 0.0
+    mum = 0.0
+    for jj in range(nb):
+        j = nbr[i, jj] & INDEX_MASK
+        dx = xi - x[j]
+        dy = yi - y[j]
+        r2 = dx * dx + dy * dy
+        q = np.sqrt(r2) * k.inv_h
+        t = max(1.0 - 0.5 * q, 0.0)
+        fw = k.fc * t * t * t
+        dvx = vxi - vx[j]
+        dvy = vyi - vy[j]
+        vdotr = dvx * dx + dvy * dy
+        mj = mass[j]
+        d_rho += mj * fw * vdotr
+        mu = k.h * vdotr / (r2 + k.eta2)
+        visc = k.alpha * (csi + cs[j]) * min(mu, 0.0) / (rhoi + rho[j])
+        coef = mj * (pri + pr[j] - visc) * fw
+        a_x -= coef * dx
+        a_y -= coef * dy
+        inside = 1.0 if r2 < k.four_h2 else 0.0
+        m2 = mu * mu * inside
+        m4 = m2 * m2
+        mum += m4 * m4
+    return d_rho, a_x, a_y, np.sqrt(np.sqrt(np.sqrt(mum)))  # not pow: 2.1 -> 1.8 ms
+
+
+@njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
+def _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, k):
+    """XSPH drift (3.6) and delta-SPH density diffusion over the fluid neighbours."""
+    xi = x[i]
+    yi = y[i]
+    vxi = vx[i]
+    vyi = vy[i]
+    rhoi = rho[i]
+    s_x = 0.0
+    s_y = 0.0
+    dd = 0.0
+    for jj in range(nb):
+        j = nbr[i, jj] & INDEX_MASK
+        dx = xi - x[j]
+        dy = yi - y[j]
+        r2 = dx * dx + dy * dy
+        q = np.sqrt(r2) * k.inv_h
+        t = max(1.0 - 0.5 * q, 0.0)
+        fl = 1.0 if kind[j] == FLUID else 0.0
+        mj = mass[j]
+        rhoj = rho[j]
+        wv = k.ad * t * t * t * t * (2.0 * q + 1.0) * 2.0 * mj / (rhoi + rhoj) * fl
+        s_x -= wv * (vxi - vx[j])
+        s_y -= wv * (vyi - vy[j])
+        fw = k.fc * t * t * t
+        dd -= (rhoj - rhoi - k.hydro_c * dy) * fw * r2 / (r2 + k.eta2) * mj / rhoj * fl
+    return k.xsph * s_x, k.xsph * s_y, k.ddt_c * dd
+
+
+@njit(cache=True)
+def pair_rates(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, n_moving, k,
+               ax, ay, drho, xsx, xsy, mu_max, bsum):
+    """The rates of pair_rates_reference (same equations, same outputs) over neighbour
+    lists, in passes: the fluid and body particles' sums (_moving_pass), the fluid's XSPH
+    and delta-SPH sums where the scene has them (_fluid_extras_pass), then the boundary
+    particles' (_boundary_pass).  Each particle's sums run over its own list in a fixed order, so
+    the result does not depend on the thread count.  Body particles are boundary
+    particles (their density from the fluid side, 4-5) that also get the momentum sum,
+    m_a times which is their load (6.1), so they are in both passes.  xsx, xsy are
+    written only with XSPH or delta-SPH on (zero otherwise, as allocated).
+
+    Before session 17 one loop held every branch (fluid, body, boundary, extras), and the
+    branches cost the vectorised loop: inside the time loop at dx = 0.01 on the AMD host a
+    step now takes 0.88 (case 2), 0.93 (case 1, delta-SPH), 0.92 (still water) and 0.88
+    (dam break) of that kernel's (README, Speed)."""
+    _moving_pass(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, k, ax, ay, drho, mu_max, bsum)
+    if k.xsph > 0.0 or k.ddt > 0.0:
+        _fluid_extras_pass(x, y, vx, vy, rho, mass, kind, nbr, count, k, drho, xsx, xsy)
+    _boundary_pass(x, y, vx, vy, rho, mass, pr, kind, nbr, count, n_moving, k, drho, bsum)
+
+
+@njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
+def _moving_pass(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, k, ax, ay, drho, mu_max, bsum):
+    """Fluid and body particles: one branch-free, vectorised loop each over the padded
+    list (3.1-3.5); zero rates for the wall and paddle particles, zero bsum for the fluid."""
+    for i in prange(x.shape[0]):
+        ki = kind[i]
+        a_x = 0.0
+        a_y = 0.0
+        mum = 0.0
+        if ki == FLUID or ki >= BODY:
+            d_rho, a_x, a_y, mum = _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr,
+                                                padded_length(count[i]), k)
+            if ki == FLUID:
+                drho[i] = d_rho
+                for r in range(N_BSUM):
+                    bsum[r, i] = 0.0
+        ax[i] = a_x
+        ay[i] = a_y
+        mu_max[i] = mum
+
+
+@njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
+def _fluid_extras_pass(x, y, vx, vy, rho, mass, kind, nbr, count, k, drho, xsx, xsy):
+    """Where XSPH or delta-SPH is on: the fluid's XSPH drift (3.6) and density diffusion,
+    added to the continuity rate of _moving_pass (zero drift for the other kinds)."""
+    for i in prange(x.shape[0]):
+        s_x = 0.0
+        s_y = 0.0
+        if kind[i] == FLUID:
+            s_x, s_y, dd = _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, padded_length(count[i]), k)
+            drho[i] += dd
+        xsx[i] = s_x
+        xsy[i] = s_y
+
+
+@njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
+def _boundary_pass(x, y, vx, vy, rho, mass, pr, kind, nbr, count, n_moving, k, drho, bsum):
+    """Wall, paddle and body particles: continuity and the fluid sums of the density
+    correction (_boundary_sums)."""
+    for i in prange(x.shape[0]):
+        if kind[i] != FLUID:
+            _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, count[i], n_moving[i], k,
+                           drho, bsum)
+
+
+@njit(cache=True, inline="always")
+def _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, cnt, n_mov, k, drho, bsum):
+    """A boundary particle: continuity from fluid and body neighbours, and the sums over
+    fluid neighbours that the density correction uses (method.md 4, 5)."""
+    d_rho = 0.0
+    b_n = 0.0
+    b_rho = 0.0
+    b_y = 0.0
+    b_vw = 0.0
+    b_mw = 0.0
+    b_pw = 0.0
+    if n_mov > 0:
+        xi = x[i]
+        yi = y[i]
+        for jj in range(cnt):
+            j = nbr[i, jj] & INDEX_MASK
+            kj = kind[j]
+            if kj != FLUID and kj < BODY:
+                continue
+            dx = xi - x[j]
+            dy = yi - y[j]
+            r2 = dx * dx + dy * dy
+            if r2 >= k.four_h2:
+                continue
+            q = np.sqrt(r2) * k.inv_h
+            t = 1.0 - 0.5 * q
+            fw = k.fc * t * t * t
+            mj = mass[j]
+            d_rho += mj * fw * ((vx[i] - vx[j]) * dx + (vy[i] - vy[j]) * dy)
+            if kj == FLUID:
+                rhoj = rho[j]
+                wij = k.ad * t * t * t * t * (2.0 * q + 1.0)
+                vw = wij * mj / rhoj
+                b_n += 1.0
+                b_rho += rhoj
+                b_y += y[j]
+                b_vw += vw
+                b_mw += wij * mj
+                b_pw += (pr[j] * rhoj * rhoj + rhoj * (k.gx * dx + k.gy * dy)) * vw
+    drho[i] = d_rho
+    bsum[B_COUNT, i] = b_n
+    bsum[B_RHO, i] = b_rho
+    bsum[B_Y, i] = b_y
+    bsum[B_VW, i] = b_vw
+    bsum[B_MW, i] = b_mw
+    bsum[B_PW, i] = b_pw

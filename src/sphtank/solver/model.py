@@ -1,0 +1,272 @@
+"""The SPH model: particles, constants, cell list and one step of the chosen scheme.
+
+A step is ``dt_max = model.prepare()`` (sort if needed, rates at the current
+state, the stable time step) then ``model.advance(dt)`` with dt <= dt_max (the
+Simulation shortens it to land on output times).  Python only calls kernels here.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sphtank.solver import integrators as integrator, wavemakers as wavemaker
+from sphtank.scenes.lattice import wall_layers
+from sphtank.solver.fill import build
+from sphtank.solver.bodies import RigidBodies
+from sphtank.scenes import Scene
+from sphtank.solver.kernels import wendland
+from sphtank.solver.kernels.boundary import FORMS, correct_boundary_density
+from sphtank.solver.kernels.cells import permute_rows, sort_by_cell
+from sphtank.solver.kernels.damping import damp_velocities, settle_fluid
+from sphtank.solver.kernels.eos import update_pressure
+from sphtank.solver.kernels.interpolate import surface_elevation
+from sphtank.solver.kernels.paddle import move_flap, move_piston
+from sphtank.solver.kinds import BODY
+from sphtank.solver.kernels.rates import LIST_PAD, N_BSUM, Constants, build_neighbour_lists, padded_length, pair_rates, step_limits
+from sphtank.solver.particles import Particles
+
+SKIN = 0.1  # cell list skin in units of h: re-sort when particles may have moved skin/2
+
+
+class Model:
+    def __init__(self, scene: Scene, particles: Particles | None = None):
+        self.scene = scene
+        num, fl = scene.numerics, scene.fluid
+        self.p = p = particles if particles is not None else build(scene)
+        n = p.n
+        h = num.h
+        self.h = h
+        self.skin = SKIN * h
+        ad, fc = wendland.constants(h)
+        # cell grid over the tank and its walls; cps cells per support 2h + skin
+        cps = num.cells_per_support
+        s = (2.0 * h + self.skin) / cps
+        margin = (wall_layers(num) + 1) * num.dx
+        x0, y0 = -margin, -margin
+        x1 = scene.tank.length + margin
+        y1 = max(scene.tank.height, scene.water.depth) + 2.0 * h
+        ncx = int(math.ceil((x1 - x0) / s))
+        ncy = int(math.ceil((y1 - y0) / s))
+        self.k = Constants(h=h, inv_h=1.0 / h, four_h2=4.0 * h * h, ad=ad, fc=fc, eta2=0.01 * h * h,
+                           alpha=num.alpha, rho0=fl.reference_density, c0=scene.c0, b=scene.eos_b,
+                           gamma=fl.gamma, gx=0.0, gy=-fl.gravity, xsph=num.xsph_epsilon, ddt=num.density_diffusion,
+                           ddt_c=2.0 * num.density_diffusion * h * scene.c0,
+                           hydro_c=fl.reference_density * fl.gravity / scene.c0**2,
+                           x0=x0, y0=y0, inv_s=1.0 / s, ncx=ncx, ncy=ncy, span=cps,
+                           skin=self.skin)
+        self.bounds = (x0, x1, y0, y1)
+        # buffers, allocated once
+        self.cell_of = np.zeros(n, dtype=np.int64)
+        self.cell_start = np.zeros(ncx * ncy + 1, dtype=np.int64)
+        self.cell_fluid = np.zeros(ncx * ncy, dtype=np.int64)
+        self._order = np.zeros(n, dtype=np.int64)
+        self._counts = np.zeros(ncx * ncy, dtype=np.int64)
+        self._fscratch = np.zeros_like(p.f)
+        self._iscratch = np.zeros_like(p.i)
+        self.pressure = np.zeros(n)
+        self.pr = np.zeros(n)  # p / rho^2
+        self.cs = np.zeros(n)  # local sound speed
+        self.ax, self.ay, self.drho = np.zeros(n), np.zeros(n), np.zeros(n)
+        self.xsx, self.xsy = np.zeros(n), np.zeros(n)
+        self.rates = (self.ax, self.ay, self.drho, self.xsx, self.xsy)
+        self.mu_max = np.zeros(n)
+        self.bsum = np.zeros((N_BSUM, n))
+        # neighbour lists within 2h + skin, rebuilt at every sort
+        self.nbr = np.zeros((n, 32), dtype=np.int32)  # widened at a sort if too narrow
+        self.nbr_count = np.zeros(n, dtype=np.int64)
+        self.nbr_moving = np.zeros(n, dtype=np.int64)
+        self._reach2 = (2.0 * h + self.skin) ** 2
+        self.form = FORMS[num.boundary_correction.form]
+        # kinds whose particles keep their continuity density (free bodies, unless asked)
+        self._uncorrected = np.zeros(BODY + len(scene.bodies), dtype=np.int64)
+        if not num.boundary_correction.free_bodies:
+            for kb, b in enumerate(scene.bodies):
+                if b.is_free:
+                    self._uncorrected[BODY + kb] = 1
+        # fluid whose negative pressure the momentum equation clips (numerics.negative_pressure):
+        # near_boundary is refreshed at every sort; the other modes use a constant flag
+        self.near_boundary = np.zeros(n, dtype=np.int8)
+        mode = num.negative_pressure
+        self._clip_all = None if mode == "near_boundaries" else np.full(n, 1 if mode == "all" else 0,
+                                                                          dtype=np.int8)
+        self.scheme = integrator.make(num)
+        wm = scene.wavemaker
+        self.wavemaker = None if wm is None else wavemaker.make(wm, scene.water.depth, fl.gravity, h)
+        self._flap = wm is not None and wm.type == "flap"
+        self._absorbing = isinstance(self.wavemaker, wavemaker.AbsorbingPiston)
+        if self._absorbing:
+            self._gauge_x = wm.x + self.wavemaker.gauge_points
+            self._gauge_eta = np.zeros(self._gauge_x.size)
+        self.paddle_motion = (0.0, 0.0)  # the paddle's displacement (m) or angle (rad) and its rate, as last applied
+        # free bodies and their moorings: only when the scene has them
+        self.bodies = RigidBodies(scene, p) if any(b.is_free for b in scene.bodies) else None
+        self.time = 0.0
+        self.steps = 0
+        self.sorts = 0
+        self.evaluations = 0
+        self._moved = math.inf  # bound on displacement since the last sort, m
+        self._last_step_move = 0.0
+        self.last_dt = 0.0  # the step taken last (shortened where it lands on an output time), s
+        self.stable_dt = 0.0  # the stable step (7.8-7.11) prepare() found for it, s
+        self.limits = (0.0, 0.0, 0.0, 0.0)
+        self.eos()
+
+    # ------------------------------------------------------------------ pieces
+    @property
+    def clip(self):
+        """Per-particle flag: the momentum equation uses max(p, 0) and the density is floored
+        at rho0 (numerics.negative_pressure)."""
+        return self.near_boundary if self._clip_all is None else self._clip_all
+
+    def eos(self):
+        update_pressure(self.p.rho, self.k.rho0, self.k.b, self.k.gamma, self.k.c0, self.clip,
+                        self.pressure, self.pr, self.cs)
+
+    def sort(self):
+        """Sort particles by cell and rebuild the cell list."""
+        p, k = self.p, self.k
+        sort_by_cell(p.x, p.y, p.kind, k.x0, k.y0, k.inv_s, k.ncx, k.ncy, self.cell_of,
+                     self.cell_start, self.cell_fluid, self._order, self._counts)
+        permute_rows(p.f, self._order, self._fscratch)
+        permute_rows(p.i, self._order, self._iscratch)
+        if self.bodies is not None:
+            self.bodies.refresh_index(p)
+        while True:
+            longest = build_neighbour_lists(p.x, p.y, p.kind, self.cell_of, self.cell_start, k,
+                                            self._reach2, self.nbr, self.nbr_count, self.nbr_moving,
+                                            self.near_boundary)
+            if longest < self.nbr.shape[1]:   # complete only below the width
+                break
+            width = padded_length(int(longest * 1.25)) + LIST_PAD
+            self.nbr = np.zeros((p.n, width), dtype=np.int32)
+        # per-particle derived arrays follow the particles (the clip flags just refreshed)
+        self.eos()
+        self.sorts += 1
+        self._moved = 0.0
+
+    def evaluate(self):
+        """Rates at the current state (one pair loop)."""
+        p = self.p
+        pair_rates(p.x, p.y, p.vx, p.vy, p.rho, p.mass, self.pr, self.cs, p.kind, self.nbr,
+                   self.nbr_count, self.nbr_moving, self.k, self.ax, self.ay, self.drho, self.xsx,
+                   self.xsy, self.mu_max, self.bsum)
+        self.evaluations += 1
+
+    def _rates_and_dt(self) -> float:
+        """Rates at the current state, gravity on the fluid, and the stable dt (7.8-7.11),
+        no longer than the stiffest mooring line allows."""
+        self.evaluate()
+        fmax, cmax, mumax, _ = self.add_gravity()
+        dt = integrator.stable_dt(self.scene.numerics.cfl, self.h, fmax, cmax, mumax)
+        return min(dt, self.bodies.dt_limit) if self.bodies is not None else dt
+
+    def initial_rates(self):
+        """Rates and the stable dt at the current state, without a step: what the first
+        sample (t = 0) records as body loads and dt before any step has evaluated them.
+        Changes no particle state (the first step's prepare() evaluates the same rates again)."""
+        self.stable_dt = self._rates_and_dt()
+
+    def add_gravity(self):
+        """Gravity on the fluid, and the limits of the time step (7.9-7.10)."""
+        p, k = self.p, self.k
+        self.limits = step_limits(self.ax, self.ay, p.vx, p.vy, self.cs, self.mu_max, p.kind,
+                                  k.gx, k.gy)
+        return self.limits
+
+    def close_density(self):
+        """Boundary density correction and floor (method.md 5), then the EOS."""
+        p, k = self.p, self.k
+        bc = self.scene.numerics.boundary_correction
+        correct_boundary_density(p.rho, p.y, p.kind, self.bsum, self.form, bc.beta, k.rho0, k.c0,
+                                 k.b, k.gamma, -k.gy, self._uncorrected, self.clip)
+        self.eos()
+
+    def accelerate_bodies(self):
+        """Free bodies' accelerations from the rates just evaluated (6.1-6.3)."""
+        if self.bodies is not None:
+            self.bodies.accelerate(self)
+
+    def move_boundaries(self, t):
+        """Boundary kinematics at time t: the paddle, if the scene has one (prescribed),
+        and the particles of free bodies at their bodies' current state."""
+        if self.bodies is not None:
+            self.bodies.place(self.p)
+        if self.wavemaker is not None:
+            value, rate = self.wavemaker.motion(t)
+            self.paddle_motion = (value, rate)
+            p = self.p
+            if self._flap:
+                move_flap(p.x, p.y, p.vx, p.vy, p.x_ref, p.y_ref, p.kind, self.scene.wavemaker.x,
+                          self.scene.wavemaker.hinge_height, value, rate)
+            else:
+                move_piston(p.x, p.vx, p.x_ref, p.kind, value, rate)
+
+    def relax(self, duration: float, tau: float, check=None) -> int:
+        """Settle the fluid before t = 0 (numerics.relaxation_time, relaxation_tau; s).
+
+        Walls, paddle and bodies are held where they start (no paddle motion, no
+        absorption, no body dynamics); the fluid is stepped for `duration` with its
+        velocities damped by exp(-dt/tau) each step, then set to rest.  Positions and
+        densities keep what they reached: the lattice's bottom row, which starts above the
+        bed particles, has slid into their hollows (README, engine notes).  Time and step
+        count start again from 0.  check(), if given, runs after every step (the guards).
+        Returns the number of relaxation steps.
+        """
+        p = self.p
+        held = self.bodies, self.wavemaker, self._absorbing
+        self.bodies, self.wavemaker, self._absorbing = None, None, False
+        steps = 0
+        try:
+            while self.time < duration - 1e-12:
+                dt = min(self.prepare(), duration - self.time)
+                self.advance(dt)
+                settle_fluid(p.kind, p.vx, p.vy, p.vx_old, p.vy_old, math.exp(-dt / tau))
+                steps += 1
+                if check is not None:
+                    check()
+        finally:
+            self.bodies, self.wavemaker, self._absorbing = held
+        settle_fluid(p.kind, p.vx, p.vy, p.vx_old, p.vy_old, 0.0)
+        self.time, self.steps, self.last_dt, self.stable_dt = 0.0, 0, 0.0, 0.0
+        self.sort()  # the bodies' particle index follows the order the relaxation left
+        return steps
+
+    # ------------------------------------------------------------------ a step
+    def prepare(self) -> float:
+        """Sort if the cell list may be stale, evaluate rates; return the stable dt (s)."""
+        if self._moved + 2.0 * self._last_step_move > 0.5 * self.skin:
+            self.sort()
+        dt = self._rates_and_dt()
+        if self.bodies is not None:
+            self.accelerate_bodies()
+        if self._absorbing:
+            p, k = self.p, self.k
+            surface_elevation(self._gauge_x, p.x, p.y, p.rho, p.mass, self.pressure, p.kind,
+                              self.cell_start, k, k.span, self.bounds[3], self._gauge_eta)
+            self.wavemaker.start_step(self.time, dt, _mean_finite(self._gauge_eta) - self.scene.water.depth)
+        self.stable_dt = dt
+        return dt
+
+    def advance(self, dt: float):
+        """Advance by dt using the rates of prepare()."""
+        fmax, _, _, vmax = self.limits
+        self.scheme.step(self, dt)
+        if self._absorbing:
+            self.wavemaker.end_step(dt)
+        dz = self.scene.damping
+        if dz is not None:
+            damp_velocities(self.p.x, self.p.vx, self.p.vy, self.p.kind, dz.x_start, dz.length,
+                            dz.strength, dt)
+        move = dt * (vmax + dt * fmax)
+        self._last_step_move = move
+        self._moved += move
+        self.time += dt
+        self.steps += 1
+        self.last_dt = dt
+
+
+def _mean_finite(values) -> float:
+    """Mean of the finite entries (NaN when none: a dry gauge)."""
+    ok = np.isfinite(values)
+    return float(values[ok].mean()) if ok.any() else math.nan
