@@ -25,9 +25,9 @@ engine_cases:
   still_water:
     # ASSUMPTION (the paper starts from the lattice and says nothing of a rest state): settle
     # the fluid for 4 s, velocities damped, before t = 0.  From the plain lattice the bottom
-    # row slides into the bed's hollows at 1-2 s and peaks at 2.2 % of sqrt(g d) (README,
-    # engine notes); relaxed, 1.1 %.  The base scene, which tests and benchmarks build on,
-    # and the wave cases keep the paper's lattice start.
+    # row slides into the bed's hollows at 1-2 s and peaks at 2.2 % of sqrt(g d)
+    # (docs/validation.md, still water); relaxed, 1.1 %.  The base scene, which tests and
+    # benchmarks build on, and the wave cases keep the paper's lattice start.
     numerics: {relaxation_time: 4.0}
   dam_break: {}
 # the dam break's surge front against this experiment (table and figure of the engine case)
@@ -43,7 +43,7 @@ waves:
   study_T2.0: {period: 2.0, height: 0.08}  # parameter study, lf/L = 0.09
 calibration:
   base: wave_tank    # empty-tank scene under config/cases/ (piston at 0.2 m)
-  x_target: 2.95     # m: the body's centroid in case 2 (NOTES.md); assumed for the study too
+  x_target: 2.95     # m: the body's centroid in case 2 (paper); assumed for the study too
                      # (a wave's own x_target replaces it)
   skip_profiles: [smoke]    # smoke: Biesel's stroke, no calibration runs (a plumbing test)
   overrides:                # the calibration's scene as the structure cases run: their absorbing
@@ -64,7 +64,7 @@ fixed_box:
   # the gauges F1-F8 (1.4-2.1 m) with a fixed amplitude decay, Mei & Black through the same fit
   face_gauges: [F1, F2, F3, F4, F5, F6, F7, F8]
   face_decay_per_m:    # ASSUMPTION, measured here: the empty tank's H1 decay with the case's
-                       # numerics (delta-SPH 0.1), T = 1 s (README, "the reflection gap")
+                       # numerics (delta-SPH 0.1), T = 1 s (docs/validation.md, case 1)
     quick: 0.043       # dx = 0.02 (4.3 %/m measured)
     paper: 0.046       # dx = 0.01 (4.6 %/m measured)
     smoke: 0.045       # dx = 0.04 (not measured; a plumbing profile)
@@ -87,7 +87,7 @@ benchmark:
 # with the replica's scene change and no snapshots, into spread/<case>/<replica>/, and analysed
 # as the study analyses it.  ASSUMPTION (ours; the paper reports one run a case): the CFL number
 # 0.5 % off, which leaves the physics as it is and moves every time step, as the perturbation.
-# Session 21 measured the quick density study's spread this way by hand (README, results/quick).
+# What it measures: docs/validation.md, run-to-run spread.
 spread:
   replicas:
     cfl0.199: {numerics: {cfl: 0.199}}
@@ -109,7 +109,7 @@ spread:
             # step, so the two replicas come out equal; the table says so)
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
 
-# The parameter study (paper Sec. 5, NOTES.md).  Every case is generated from these lists
+# The parameter study (paper Sec. 5).  Every case is generated from these lists
 # (sphtank.reproduction.cases); a case two studies share (lf 0.63 m, T 1.0 s, d1 10 cm, 700 kg/m3,
 # floating) runs once.  Lengths in m, periods in s, densities in kg/m3.
 study:
@@ -125,10 +125,10 @@ study:
   W4_to_damping: 0.6        # m: ASSUMPTION, as in case 2
   damping_length: 1.5       # in L (paper: about 1.5 L)
   steady_periods: 6         # whole steady periods at every gauge after the transients
-  fixed_density_diffusion: 0.0   # delta-SPH of the fixed-body cases (0: none, as the paper). Until
-                                 # session 5 the film over a fixed top near the SWL stopped the
-                                 # d1 = -2, 0, 2 cm cases at dx = 0.02; numerics.negative_pressure
-                                 # (near_boundaries, the default) cured it without delta-SPH
+  fixed_density_diffusion: 0.0   # delta-SPH of the fixed-body cases (0: none, as the paper).
+                                 # The film over a fixed top near the SWL holds without it through
+                                 # numerics.negative_pressure (near_boundaries, the default;
+                                 # docs/assumptions.md)
   snapshot_periods_before_end: 2   # Figs. 13, 16: snapshots at t0 + k T/4, t0 = end - 2 T
   studies:
     immersion:              # Tables 4-6, Figs. 10-11: lf 0.63 m, T 1.0 s, 700 kg/m3

@@ -46,7 +46,7 @@ def load_case():
 
 
 # Tests marked slow check a Done-when criterion at a cost the 15-minute CI budget cannot
-# carry; they are skipped unless pytest is given --slow (README, "What the tests check").
+# carry; they are skipped unless pytest is given --slow (docs/testing.md).
 def pytest_addoption(parser):
     parser.addoption("--slow", action="store_true", default=False,
                      help="also run the tests marked slow (minutes each)")

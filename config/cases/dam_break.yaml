@@ -1,4 +1,4 @@
-# Dam break of Koshizuka & Oka (1996) as scaled in ../shared/reference/: a water
+# Dam break of Koshizuka & Oka (1996), the scaled set-up of config/reference/: a water
 # column 1 m wide and 2 m high against the left wall of a 4 m tank.
 name: dam_break
 description: dam break, column 1 m x 2 m in a 4 m tank (Koshizuka & Oka 1996)

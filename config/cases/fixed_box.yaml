@@ -1,4 +1,4 @@
-# Validation case 1 (paper Sec. 4.1, NOTES.md): a fixed, semi-immersed box, 0.63 m wide and
+# Validation case 1 (paper Sec. 4.1): a fixed, semi-immersed box, 0.63 m wide and
 # 0.15 m high, its front face 2.0 m from the wavemaker and its back face 0.3 m from the
 # damping zone; depth 0.6 m; the nine pressure probes of Table 1 on its surface.
 name: fixed_box
@@ -7,7 +7,7 @@ tank:
   length: 5.44     # m: paddle 0.2 + 2.0 + box 0.63 + 0.3 + damping 2.31 (inferred: about 5.4 m)
   height: 0.9      # m (assumption)
 water:
-  depth: 0.6       # m (NOTES.md, inferred)
+  depth: 0.6       # m (inferred from the paper; docs/assumptions.md)
 numerics:
   dx: 0.02
   h_over_dx: 1.5
@@ -17,7 +17,7 @@ numerics:
   integrator: symplectic  # as cases 2 and the study, whose waves share the calibration's numerics
   density_diffusion: 0.1  # ASSUMPTION, not in the paper (delta-SPH): at dx = 0.02 it turns the
                           # box-bottom pressure noise of +-2000 Pa into a +-400 Pa acoustic ringing
-                          # and brings probe 6 from 1.24 to 0.99 of Mei & Black (README)
+                          # and brings probe 6 from 1.24 to 0.99 of Mei & Black (docs/assumptions.md)
 wavemaker:
   type: piston
   x: 0.2           # m (assumption: as in case 2)
@@ -41,7 +41,7 @@ output:
                                  # 5.3 at a point): P2 and P8, 0.038 m below the still water level,
                                  # see the surface in troughs within their 2h; plain Shepard reads
                                  # them at 0.83 and 0.87 of Mei & Black, corrected 0.94 and 0.90
-                                 # (dx = 0.02, same run; README, case 1)
+                                 # (dx = 0.02, same run; docs/assumptions.md)
 # Table 1 probes, on the box surface (coordinates relative to the box centre (2.515, 0.6));
 # fluid-only Shepard interpolation at the surface point, so a wet surface point has a
 # kernel coverage of about 1/2 and a dry one (probes 1 and 9 in troughs) reads 0.

@@ -1,4 +1,4 @@
-# Validation case 2 (paper Sec. 4.2, NOTES.md): the submerged, moored box of Peng et al.
+# Validation case 2 (paper Sec. 4.2): the submerged, moored box of Peng et al.
 # (2013), 0.40 m x 0.15 m, its top face d1 = 0.102 m below the still water level, held by a
 # seaward and a leeward line at 60 degrees from the bed.  The stroke comes from the wave
 # calibration (results/<profile>/calibration/case2.json) when the workflow writes the case.
@@ -8,7 +8,7 @@ tank:
   length: 8.0      # m: ASSUMPTION; 48222 particles at dx = 0.01 (paper) fit about 7.8 m of water
   height: 0.9      # m (assumption)
 water:
-  depth: 0.6       # m (NOTES.md, inferred from the centroid, the height and d1)
+  depth: 0.6       # m (inferred from the centroid, the height and d1; docs/assumptions.md)
 numerics:
   dx: 0.02
   h_over_dx: 1.5

@@ -1,4 +1,4 @@
-# Still water in the tank of validation case 2 (NOTES.md: d = 0.6 m; tank 7 m long).
+# Still water in the tank of validation case 2 (d = 0.6 m; tank 7 m long).
 # The engine's first test: the pressure must stay hydrostatic, the surface level.
 name: still_water
 description: still water, 0.6 m deep, in a 7 m tank (the case 2 tank without paddle or body)
@@ -6,7 +6,7 @@ tank:
   length: 7.0      # m
   height: 0.9      # m, wall height (assumption: 0.3 m of freeboard)
 water:
-  depth: 0.6       # m (NOTES.md, inferred for every case)
+  depth: 0.6       # m (inferred for every case; docs/assumptions.md)
 numerics:
   dx: 0.02         # m; the paper's resolution is 0.01
   h_over_dx: 1.5   # paper

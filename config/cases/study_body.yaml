@@ -1,4 +1,4 @@
-# Base scene of the parameter study (paper Sec. 5, NOTES.md "Parameter study"): the tank,
+# Base scene of the parameter study (paper Sec. 5): the tank,
 # the numerics and the wave every study case shares.  The workflow fills in, per case,
 # the body (length, immersion d1, density, floating or fixed), its lines, the gauges
 # (which scale with L), the tank length, the damping zone and the duration

@@ -1,4 +1,4 @@
-# Empty wave tank of validation case 2 (NOTES.md): piston at x = 0.2 m, d = 0.6 m,
+# Empty wave tank of validation case 2: piston at x = 0.2 m, d = 0.6 m,
 # T = 1.0 s, H = 0.046 m, damping zone about 1.5 L long at the downstream end.
 name: wave_tank
 description: empty tank, piston wavemaker, T = 1.0 s, H = 0.046 m, d = 0.6 m (case 2 without the body)

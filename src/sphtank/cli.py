@@ -148,7 +148,7 @@ def cmd_check(args):
         model.advance(model.prepare())
     per_step = (time.perf_counter() - t0) / n_probe
     # the steps from rest hold no re-sort; developed waves re-sort every 10-30 steps
-    # (case 2 at dx = 0.01: 11-30, README, Speed), a violent flow every few
+    # (case 2 at dx = 0.01: 11-30, docs/performance.md), a violent flow every few
     sort_s = []
     for _ in range(3):
         t0 = time.perf_counter()
@@ -157,7 +157,7 @@ def cmd_check(args):
     per_sort = sorted(sort_s)[1]
     relax = scene.numerics.relaxation_time
     steps = (scene.run.duration + relax) / dt
-    c = model.p.counts()
+    c = model.particles.counts()
     print(f"scene {scene.name}: valid ({scene.hash()})")
     print(f"  particles: {c['total']} (fluid {c['fluid']}, wall {c['wall']}, paddle {c['paddle']}, body {c['body']})")
     print(f"  dx = {scene.numerics.dx} m, h = {scene.numerics.h:.4g} m, c0 = {scene.c0:.4g} m/s, "

@@ -56,15 +56,14 @@ def _box_in_waves(tmp, period, dx):
 
 # the issue asks for two periods; 2.0 s (a 6.9 m tank, 15.6 s simulated, about 2 min) runs
 # with --slow only, to keep the CI suite under 15 minutes; T = 1.8 s runs at dx = 0.025 for
-# the same reason (session 16, the same AMD host back to back: 71 s against 124 s at 0.02)
+# the same reason (the same AMD host back to back: 71 s against 124 s at 0.02)
 @pytest.mark.parametrize("period,dx", [(1.8, 0.025), pytest.param(2.0, 0.02, marks=pytest.mark.slow)])
 def test_heave_and_roll_raos_are_linear_theorys(tmp_path, period, dx):
     # measured (three steady periods, damping zone 0.75 L to the end wall): T = 1.8 s at
-    # dx = 0.025: heave 0.976, roll 0.912, sway 0.958 of theory (session 16; with the zone
-    # 5 mm short of the wall 0.977, 0.893, 0.957; at dx = 0.02 0.982, 0.913, 0.949,
-    # session 11 and again session 16; session 4, four periods and 1.0 L: 0.958, 0.928,
-    # 0.986); T = 2.0 s at dx = 0.02: heave 0.980, roll 0.922, sway 0.966 (132 s; session 6
-    # with four periods and 1.0 L: 0.969, 0.956, 0.983).  Nearer the
+    # dx = 0.025: heave 0.976, roll 0.912, sway 0.958 of theory (with the zone 5 mm short
+    # of the wall 0.977, 0.893, 0.957; at dx = 0.02 0.982, 0.913, 0.949; four periods and
+    # a 1.0 L zone: 0.958, 0.928, 0.986); T = 2.0 s at dx = 0.02: heave 0.980, roll 0.922,
+    # sway 0.966 (132 s; four periods and 1.0 L: 0.969, 0.956, 0.983).  Nearer the
     # coupled sway-roll resonance (about 1 s) linear potential theory, without the viscous roll
     # damping of the sharp corners, overestimates roll: at T = 1.4 s heave is 0.885 and roll
     # 0.832 of theory (outside 15 %), so the test periods are 1.8 s and 2.0 s.

@@ -19,13 +19,13 @@ def test_surge_front_follows_koshizuka_oka(load_case, mode, mean_bound, max_boun
     # the last point (4.132 m at 0.751 s) lies beyond the 4 m tank's end wall: not comparable
     ref = ref[ref[:, 1] < scene.tank.length - 2 * scene.numerics.h]
     m = Model(scene)
-    fluid = m.p.kind == 0
+    fluid = m.particles.kind == 0
     front = []
     for t_ref in ref[:, 0]:
         while m.time < t_ref - 1e-12:
             m.advance(min(m.prepare(), t_ref - m.time))
-        fluid = m.p.kind == 0
-        front.append(m.p.x[fluid].max())
+        fluid = m.particles.kind == 0
+        front.append(m.particles.x[fluid].max())
     err = np.array(front) / ref[:, 1] - 1.0
     # Measured at dx = 0.02, alpha = 0.1, with the EOS as written (keep): the SPH front
     # leads the experiment by up to 9 % at t = 0.2-0.4 s (the experiment's gate release is

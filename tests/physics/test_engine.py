@@ -23,9 +23,9 @@ def test_cell_list_finds_every_pair_within_2h(load_case, cps):
     for _ in range(30):
         m.advance(m.prepare())
     m.prepare()
-    p = m.p
+    p = m.particles
     got = np.zeros(p.n, dtype=np.int64)
-    count_pairs(p.x, p.y, m.cell_of, m.cell_start, m.k, got)
+    count_pairs(p.x, p.y, m.cell_of, m.cell_start, m.const, got)
     tree = cKDTree(np.c_[p.x, p.y])
     # pairs at exactly 2h (lattice diagonals) have W = 0 and may fall either side
     lo = np.bincount(tree.query_pairs(2 * m.h * (1 - 1e-9), output_type="ndarray").ravel(), minlength=p.n)
@@ -45,8 +45,8 @@ def test_one_and_two_threads_agree_to_1e_12_over_100_steps(load_case, integrator
             m = Model(scene)
             for _ in range(100):
                 m.advance(m.prepare())
-            order = np.argsort(m.p.pid)
-            states.append(np.stack([m.p.x[order], m.p.y[order], m.p.vx[order], m.p.vy[order], m.p.rho[order]]))
+            order = np.argsort(m.particles.pid)
+            states.append(np.stack([m.particles.x[order], m.particles.y[order], m.particles.vx[order], m.particles.vy[order], m.particles.rho[order]]))
     finally:
         numba.set_num_threads(before)  # one under pytest-xdist (conftest), all otherwise
     assert np.max(np.abs(states[0] - states[1])) <= 1e-12
@@ -72,8 +72,8 @@ def test_nan_guard_names_particle_and_quantity(load_case, tmp_path):
     sim = simulation.from_scene(scene, tmp_path)
     m = sim.model
     m.prepare()
-    k = int(np.flatnonzero(m.p.kind == 0)[10])
-    m.p.vx[k] = np.nan
+    k = int(np.flatnonzero(m.particles.kind == 0)[10])
+    m.particles.vx[k] = np.nan
     with pytest.raises(simulation.InstabilityError) as exc:
         sim.run()
     assert exc.value.quantity in ("x", "vx", "rho", "y", "vy")
@@ -97,7 +97,7 @@ def test_outputs_land_exactly_on_their_times(load_case, tmp_path):
 def test_fast_pair_kernel_equals_reference_loop(load_case, extras):
     """The neighbour-list kernel computes the same rates as the plain gather loop
     (to round-off), in a dam break where fluid, walls, a body and free surface all meet."""
-    from sphtank.solver.kernels.rates import pair_rates_reference
+    from sphtank.solver.kernels.rates import CellList, PairRates, pair_rates_reference
 
     xsph, ddt = extras
     scene = scenes.replace(load_case("dam_break"), numerics={"dx": 0.04, "xsph_epsilon": xsph,
@@ -108,11 +108,11 @@ def test_fast_pair_kernel_equals_reference_loop(load_case, extras):
     for _ in range(300):
         m.advance(m.prepare())
     m.prepare()
-    p = m.p
+    p = m.particles
     ref = [np.zeros(p.n) for _ in range(6)]
     bsum = np.zeros_like(m.bsum)
-    pair_rates_reference(p.x, p.y, p.vx, p.vy, p.rho, p.mass, m.pr, m.cs, p.kind, m.cell_of,
-                         m.cell_start, m.cell_fluid, m.k, *ref, bsum)
+    pair_rates_reference(m.pair_state(), CellList(m.cell_of, m.cell_start, m.cell_fluid), m.const,
+                         PairRates(*ref, bsum))
     m.evaluate()
     for got, want in zip([m.ax, m.ay, m.drho, m.xsx, m.xsy], ref[:5]):
         assert np.max(np.abs(got - want)) <= 1e-11 * (np.max(np.abs(want)) + 1e-30)
@@ -135,9 +135,9 @@ def test_neighbour_lists_hold_exactly_the_pairs_within_the_reach(load_case, star
     for _ in range(300):
         m.advance(m.prepare())
     if start_width is not None:
-        m.nbr = np.zeros((m.p.n, start_width), dtype=np.int32)
+        m.nbr = np.zeros((m.particles.n, start_width), dtype=np.int32)
     m.sort()
-    p = m.p
+    p = m.particles
     assert m.nbr.shape[1] > m.nbr_count.max()
     tree = cKDTree(np.c_[p.x, p.y])
     reach = np.sqrt(m._reach2)
@@ -157,7 +157,7 @@ def test_neighbour_lists_hold_exactly_the_pairs_within_the_reach(load_case, star
 def test_a_run_records_the_commit_it_started_from(load_case, tmp_path, monkeypatch):
     """An edit of the checkout while a case runs does not change what ran: run.nc names
     the commit (and cleanliness) of the start, not of the last write."""
-    from sphtank.output import netcdf as output
+    from sphtank import provenance
 
     calls = []
 
@@ -165,7 +165,7 @@ def test_a_run_records_the_commit_it_started_from(load_case, tmp_path, monkeypat
         calls.append(1)
         return ("start0000a", False) if len(calls) == 1 else ("edited000b", True)
 
-    monkeypatch.setattr(output, "git_commit", commit)
+    monkeypatch.setattr(provenance, "git_commit", commit)
     scene = _scene(load_case, run={"duration": 0.02}, output={"every": 0.005, "snapshot_times": [0.01]})
     simulation.from_scene(scene, tmp_path).run()
     for name in ("run.nc", "fields.nc"):

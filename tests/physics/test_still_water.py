@@ -182,16 +182,16 @@ def test_relaxation_holds_the_paddle_and_a_moored_body(load_case):
     scene = load_case("peng2013", numerics={"dx": 0.04, "relaxation_time": 0.3})
     m = Model(scene)
     m.sort()
-    solid = m.p.kind != 0
-    before = dict(zip(m.p.pid[solid], zip(m.p.x[solid], m.p.y[solid])))
+    solid = m.particles.kind != 0
+    before = dict(zip(m.particles.pid[solid], zip(m.particles.x[solid], m.particles.y[solid])))
     q = m.bodies.q.copy()
     steps = m.relax(0.3, 0.3)
     assert steps > 100 and m.time == 0.0 and m.steps == 0
-    solid = m.p.kind != 0
-    for pid, x, y in zip(m.p.pid[solid], m.p.x[solid], m.p.y[solid]):
+    solid = m.particles.kind != 0
+    for pid, x, y in zip(m.particles.pid[solid], m.particles.x[solid], m.particles.y[solid]):
         assert (x, y) == before[pid]
     assert np.array_equal(m.bodies.q, q) and not m.bodies.v.any()
-    assert not m.p.vx[m.p.kind == 0].any() and not m.p.vy[m.p.kind == 0].any()
+    assert not m.particles.vx[m.particles.kind == 0].any() and not m.particles.vy[m.particles.kind == 0].any()
 
 
 def test_workflow_table_finds_the_case_within_every_bound(still_water, tmp_path):

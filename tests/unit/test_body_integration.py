@@ -14,7 +14,7 @@ def _oscillator(omega):
     b = object.__new__(RigidBodies)
     b.q = np.array([[1e-3, 0.0, 0.0]])
     b.v = np.zeros((1, 3))
-    b.v_old = np.zeros((1, 3))
+    b.v_previous = np.zeros((1, 3))
     b.q_o = np.zeros((1, 3))
     b.v_o = np.zeros((1, 3))
     b.acc = np.zeros((1, 3))

@@ -88,7 +88,7 @@ def test_cli_check_counts_the_particles_and_steps_a_run_would_take(capsys):
                      "--set", "numerics.relaxation_time=0", "--threads", "1"]) == 0
     out = capsys.readouterr().out
     scene = scenes.load(CASES / "still_water.yaml", {"numerics": {"dx": 0.04}})
-    c = Model(scene).p.counts()
+    c = Model(scene).particles.counts()
     assert f"particles: {c['total']} (fluid {c['fluid']}, wall {c['wall']}," in out
     dt, steps = re.search(r"first dt = (\S+) s; about (\d+) steps for (\S+) s", out).group(1, 2)
     assert abs(int(steps) - scene.run.duration / float(dt)) <= 1
@@ -279,7 +279,7 @@ def test_cli_inspect_gives_each_series_range_per_member(tmp_path, capsys):
 
 
 def test_cli_check_describes_the_target_wave_against_dx(load_case):
-    # T = 1 s in 0.6 m: L = 1.538 m (NOTES.md), 77 spacings of 0.02 m; kd = 2 pi 0.6 / 1.538;
+    # T = 1 s in 0.6 m: L = 1.538 m (the paper), 77 spacings of 0.02 m; kd = 2 pi 0.6 / 1.538;
     # Miche's H_max = 0.215 m, so H = 0.04 m is 19 % of it
     from sphtank import cli
 

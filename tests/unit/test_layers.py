@@ -1,4 +1,4 @@
-"""The package's dependencies point one way (docs/layout in README): a test of the import graph.
+"""The package's dependencies point one way (docs/architecture.md): a test of the import graph.
 
 Each sub-package sits in a layer; a module may import from its own sub-package and from
 lower layers only. Two sub-packages of one layer (the solver and the analysis) import

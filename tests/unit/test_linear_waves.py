@@ -14,7 +14,7 @@ D = 0.6  # paper depth (m)
 
 @pytest.mark.parametrize("period, expected", [(1.0, 1.538), (2.0, 4.362), (0.8, 0.998)])
 def test_paper_wavelengths(period, expected):
-    # NOTES.md: L(2.0 s) = 4.362 m, L(1.0 s) = 1.538 m, L(0.8 s) = 0.998 m at d = 0.6 m,
+    # the paper: L(2.0 s) = 4.362 m, L(1.0 s) = 1.538 m, L(0.8 s) = 0.998 m at d = 0.6 m,
     # printed to 1 mm, so they must agree to half a millimetre.
     assert abs(lw.wavelength(period, D) - expected) < 5e-4
 
@@ -57,7 +57,7 @@ def test_shallow_water_limit():
 
 
 def test_group_speed_ratio_paper_value():
-    # NOTES.md: Cg(2w)/Cg(w) = 0.473 at T = 1 s, d = 0.6 m.
+    # the paper: Cg(2w)/Cg(w) = 0.473 at T = 1 s, d = 0.6 m.
     assert abs(lw.group_speed_ratio(1.0, D) - 0.473) < 1e-3
 
 

@@ -1,6 +1,5 @@
 """sphtank.solver.kernels.cache_use: a run states whether its kernels were compiled in its own
-process or loaded from numba's cache (the two can round differently: README, engine
-layout), so it must tell the two apart."""
+process or loaded from numba's cache (the two can round differently: docs/performance.md), so it must tell the two apart."""
 import os
 import subprocess
 import sys

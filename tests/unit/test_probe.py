@@ -34,7 +34,7 @@ def model():
 def _read(m, xs, ys, g_corr):
     px, py = np.asarray(xs, dtype=float), np.asarray(ys, dtype=float)
     out_p, out_w = np.zeros(px.size), np.zeros(px.size)
-    p, k = m.p, m.k
+    p, k = m.particles, m.const
     probe_pressure(px, py, p.x, p.y, p.rho, p.mass, m.pressure, p.kind, m.cell_start, k, k.span,
                    g_corr, out_p, out_w)
     return out_p, out_w
@@ -50,7 +50,7 @@ def test_corrected_probe_reads_the_hydrostatic_pressure_everywhere(model):
     exact = RHO0 * G * (DEPTH - np.array(ys))
     # what remains is the mean of g (rho_j - rho0)(y_j - y) over the support, bounded by
     # g (rho_max - rho0) 2h: 3.5 Pa on the bed, against 5886 Pa there (measured 1.3 Pa)
-    bound = G * (model.p.rho.max() - RHO0) * 2.0 * model.h
+    bound = G * (model.particles.rho.max() - RHO0) * 2.0 * model.h
     assert np.all(np.abs(p - exact) < bound), (p, exact, bound)
     assert np.all(w > 0.2)  # all wet (coverage about 1, 1/2 or 1/4)
 

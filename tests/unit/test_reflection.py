@@ -203,7 +203,7 @@ def test_table5_from_table4_with_nominal_incident_height():
 
 
 def test_table5_from_table4_with_inferred_incident_height():
-    # Invert Er = (Hr/Hi)^2 for each row's Hi; NOTES.md says Hi is "about 7.5-8.1 cm".
+    # Invert Er = (Hr/Hi)^2 for each row's Hi; the paper says Hi is "about 7.5-8.1 cm".
     # Et and Eloss are then independent checks of the Cg-weighted flux definition;
     # tolerance 0.01 = the rounding of two-decimal table entries (Hi inherits the
     # rounding of Er, and row d1 = 5 cm of Table 5 sums to 0.99, not 1).

@@ -2,8 +2,7 @@
 the current code: each table is rebuilt from its committed run.nc (or study dataset) and
 must equal the committed CSV number for number, the '#' provenance lines (which name the
 drawing commit) aside.  A change to the analysis or the tables that moves a committed
-number fails here; rerun the analysis rules then (README, "Checking that the committed
-results follow from the committed runs") and commit what they write."""
+number fails here; rerun the analysis rules then (docs/workflow.md) and commit what they write."""
 from __future__ import annotations
 
 from pathlib import Path

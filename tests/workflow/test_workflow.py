@@ -303,7 +303,7 @@ def test_a_truncated_input_names_the_rule_that_rebuilds_it_and_the_log_holds_the
 
 
 def test_an_uncaught_error_in_a_rule_script_lands_in_its_log(tmp_path):
-    code = ("from sphtank import rules\nimport types\n"
+    code = ("from sphtank.reproduction import rules\nimport types\n"
             f"rules.start(types.SimpleNamespace(log=[{str(tmp_path / 'job.log')!r}], threads=1))\n"
             "raise ValueError('what went wrong')\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,

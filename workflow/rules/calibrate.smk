@@ -1,4 +1,4 @@
-# Wave calibration in the empty tank (NOTES.md, case 2): one JSON per wave of config["waves"].
+# Wave calibration in the empty tank (the paper's validation case 2): one JSON per wave of config["waves"].
 
 rule calibrate_waves:
     input:

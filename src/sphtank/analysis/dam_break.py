@@ -28,7 +28,7 @@ def front_errors(run, scene, t_ref, x_ref) -> pd.DataFrame:
     there is held by the wall, not by the surge) and times beyond the run are kept with
     compared = False."""
     if "fluid_x_max" not in run:
-        raise ValueError("run.nc has no fluid_x_max (written since session 12): rerun the case")
+        raise ValueError("run.nc has no fluid_x_max (a run written by an older sphtank): rerun the case")
     t = run.time.values
     x = run.fluid_x_max.values
     sph = np.interp(t_ref, t, x, left=np.nan, right=np.nan)

@@ -44,7 +44,7 @@ def compare(run, scene, window, upstream=("U1", "U2", "U3"), downstream="T1", n_
     again with no decay, and Mei & Black's surface at the same gauges goes through the same
     fit for the theory's value (its evanescent modes bias the fit as they bias the SPH
     field).  The SPH waves lose amplitude as they travel, so two gauges 0.8-1.2 m off the
-    face (U1-U2) report less than the face reflects; README, "the reflection gap".  The
+    face (U1-U2) report less than the face reflects; docs/validation.md.  The
     same fit's incident at the face, divided by what the fit returns for the theory's own
     surface, scales the theory for the probes' `ratio_face_incident` and for
     `K_T_sph_at_faces` (T1's wave taken back to the leeward face with face_decay);

@@ -2,7 +2,7 @@
 
 Units: t in s, eta and x in m, period in s, depth in m; amplitudes and heights come
 back in the unit of eta, phases in rad.  Equation numbers refer to
-/work/shared/paper/method.md, section 9.
+docs/method.md, section 9.
 
 Wave model (method.md 9), x increasing away from the wavemaker:
     eta(x, t) = a_I cos(k x - sigma t + eps_I) + a_R cos(k x + sigma t + eps_R),
@@ -316,7 +316,7 @@ def separate_decaying(z, xs, k, decay, x_ref) -> DecayingSeparation:
 
 @dataclass(frozen=True)
 class EnergyFlux:
-    """Energy fluxes normalised by the incident flux (NOTES.md, "Energy flux (Table 5)").
+    """Energy fluxes normalised by the incident flux (the paper's Table 5).
 
     incident = 1; reflected = (Hr/Hi)^2; transmitted = transmitted_fundamental +
     transmitted_second with (Ht1/Hi)^2 and cg_ratio (Ht2/Hi)^2; loss = 1 - reflected - transmitted.
@@ -335,7 +335,7 @@ def energy_fluxes(Hi, Hr, Ht1, Ht2, period, depth, g=G) -> EnergyFlux:
     """Flux balance E = H^2 Cg per component, normalised by the incident flux.
 
     Er = (Hr/Hi)^2, Et = (Ht1/Hi)^2 + (Cg(2w)/Cg(w)) (Ht2/Hi)^2, Eloss = 1 - Er - Et
-    (NOTES.md "Energy flux (Table 5)"; the (9.3) balance K_L^2 = 1 - K_R^2 - K_T^2
+    (the paper's Table 5; the (9.3) balance K_L^2 = 1 - K_R^2 - K_T^2
     with the free second harmonic weighted by its group speed).  Heights in any
     one unit; arrays broadcast.
     """

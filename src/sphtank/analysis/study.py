@@ -1,4 +1,4 @@
-"""Analysis of one parameter-study case (paper Sec. 5, NOTES.md "Parameter study") and the
+"""Analysis of one parameter-study case (paper Sec. 5) and the
 gathering of a study's cases into one dataset.
 
 analyse_case: incident and reflected heights by the three-gauge least squares on W1, Wm,
@@ -116,7 +116,7 @@ def period_peaks(t, x, period, window):
 
     Their mean (the wave-by-wave peak of a regular-wave test) moves by 1/N of one spike
     where the window's largest sample (tension_max) takes all of it; in the study's cases
-    both follow the noise of the body's load (README, results/quick, "Line tensions")."""
+    both follow the noise of the body's load (docs/validation.md)."""
     return np.array([float(x[m].max()) for m in _period_masks(t, period, window, x) if m.any()])
 
 
@@ -129,7 +129,7 @@ def tension_statistics(t, tension, period, window):
     The wave fraction is sum_n A_n^2 / 2 over the variance of those samples.  In the
     study's cases the rest is broadband noise above 4 Hz: sub-millimetre jitter of the body
     in the particles' load, which lines of kt = 1e6 N/m turn into hundreds of N/m
-    (README, results/quick, "Line tensions")."""
+    (docs/validation.md)."""
     t0, t1 = window
     sel = (t >= t0) & (t <= t1)
     out = {"tension_max": float(np.nanmax(tension[sel])), "tension_mean": float(np.nanmean(tension[sel]))}

@@ -200,10 +200,10 @@ def measure(run, cases, work_dir=None):
         m = sim.model
         prov = sim.provenance  # as the run started
         row = {"name": run["name"], "metric": run["metric"], "dx_m": run["dx"], "short": run["short"],
-               "changed": run["changed"], **run["choice"], "particles": int(m.p.n), "steps": int(m.steps),
+               "changed": run["changed"], **run["choice"], "particles": int(m.particles.n), "steps": int(m.steps),
                "simulated_s": round(m.time, 4), "wall_s": round(wall, 2), "status": status,
                # > 0: kernels compiled in this process, which can round differently from a
-               # rerun that loads them from the cache (README, engine layout)
+               # rerun that loads them from the cache (docs/performance.md)
                "numba_kernels_compiled": cache_use()[1],
                # where the row came from: its wall time means something only with the
                # commit and the CPU

@@ -9,7 +9,7 @@ evaluation alone), compile time (apart) and the projected wall time of 20 s.
 
 Each configuration is timed `repeats` times, round-robin over the configurations, so
 that every one samples the host's slow and fast phases alike: the AMD EPYC host of
-sessions 13-23 moves a timing by 1.3-2x within minutes while showing no steal.  A row
+the 2-core AMD EPYC host moves a timing by 1.3-2x within minutes while showing no steal.  A row
 gives the median of the repeats for each timing and, for the headline numbers, their
 smallest and largest value (`<key>_min`, `<key>_max`).
 """
@@ -51,11 +51,11 @@ def measure(scene, steps, threads):
         model.advance(model.prepare())
     wall = time.perf_counter() - t0
     evals = model.evaluations - ev0
-    counts = np.zeros(model.p.n, dtype=np.int64)
-    count_pairs(model.p.x, model.p.y, model.cell_of, model.cell_start, model.k, counts)
+    counts = np.zeros(model.particles.n, dtype=np.int64)
+    count_pairs(model.particles.x, model.particles.y, model.cell_of, model.cell_start, model.const, counts)
     pairs = int(counts.sum())
     # the rate evaluation alone, best of 20
-    p = model.p
+    p = model.particles
     best = np.inf
     for _ in range(20):
         t1 = time.perf_counter()

@@ -37,7 +37,7 @@ class TimeSeriesWriter:
         self._eta = np.zeros(len(self.gauges))
         self._pp = np.zeros(len(self.probes))
         self._pw = np.zeros(len(self.probes))
-        self._g_corr = -model.k.gy if sc.output.probe_correction == "hydrostatic" else 0.0
+        self._g_corr = -model.const.gy if sc.output.probe_correction == "hydrostatic" else 0.0
         self.bodies = sc.bodies
         self._bxc = np.array([b.center[0] for b in self.bodies], dtype=float)
         self._byc = np.array([b.center[1] for b in self.bodies], dtype=float)
@@ -55,13 +55,13 @@ class TimeSeriesWriter:
 
     def __call__(self, sim):
         m = self.model
-        p, k = m.p, m.k
+        p, const = m.particles, m.const
         if self.gauges:
             surface_elevation(self.gx, p.x, p.y, p.rho, p.mass, m.pressure, p.kind, m.cell_start,
-                              k, k.span, m.bounds[3], self._eta)
+                              const, const.span, m.bounds[3], self._eta)
         if self.probes:
             probe_pressure(self.px, self.py, p.x, p.y, p.rho, p.mass, m.pressure, p.kind,
-                           m.cell_start, k, k.span, self._g_corr, self._pp, self._pw)
+                           m.cell_start, const, const.span, self._g_corr, self._pp, self._pw)
         nb = len(self.bodies)
         motion = np.zeros((nb, 3))
         velocity = np.zeros((nb, 3))
@@ -75,7 +75,7 @@ class TimeSeriesWriter:
         if self.bodies:
             body_loads(p.x, p.y, m.ax, m.ay, p.mass, p.kind, self._bxc, self._byc, self._loads)
         mass, ke, pe, dev, vmax, nf = checks.fluid_diagnostics(p.x, p.y, p.vx, p.vy, p.rho, p.mass,
-                                                          p.kind, -k.gy, k.rho0)
+                                                          p.kind, -const.gy, const.rho0)
         x_min, x_max, y_max = checks.fluid_extent(p.x, p.y, p.kind)
         r = self.rows
         r["time"].append(m.time)
@@ -233,16 +233,16 @@ class SnapshotWriter:
         self.times = []
         self.steps = []
         self.fields = {k: [] for k in FIELD_NAMES + ("p",)}
-        self.kind = model.p.in_pid_order("kind")
+        self.kind = model.particles.in_pid_order("kind")
 
     def __call__(self, sim):
         m = self.model
         self.times.append(m.time)
         self.steps.append(m.steps)
         for name in FIELD_NAMES:
-            self.fields[name].append(m.p.in_pid_order(name))
-        p = np.empty(m.p.n)
-        p[m.p.pid] = m.pressure
+            self.fields[name].append(m.particles.in_pid_order(name))
+        p = np.empty(m.particles.n)
+        p[m.particles.pid] = m.pressure
         self.fields["p"].append(p)
 
     def state(self):
@@ -256,7 +256,7 @@ class SnapshotWriter:
     def dataset(self) -> xr.Dataset:
         meta = {"x": ("m", "x position"), "y": ("m", "y position"), "vx": ("m s-1", "x velocity"),
                 "vy": ("m s-1", "y velocity"), "rho": ("kg m-3", "density"), "p": ("Pa", "pressure")}
-        n = self.model.p.n
+        n = self.model.particles.n
         data = {k: (("snapshot", "particle"), np.array(v).reshape(len(self.times), n),
                     {"units": meta[k][0], "long_name": meta[k][1]}) for k, v in self.fields.items()}
         data["kind"] = ("particle", self.kind.astype(np.int8),

@@ -1,4 +1,4 @@
-"""The case matrix of the parameter study (paper Sec. 5, NOTES.md "Parameter study"),
+"""The case matrix of the parameter study (paper Sec. 5),
 generated from the parameter lists of config/config.yaml `study`, not written by hand.
 
 Each case is one body (length lf, immersion d1 = still water level to top face, density,

@@ -267,10 +267,10 @@ def table5(immersion, csv_path, md_path):
             "E_reflected = (Hr/Hi)^2, E_transmitted = (Ht1/Hi)^2 + Cg(2w)/Cg(w) (Ht2/Hi)^2, "
             "E_loss = 1 - E_reflected - E_transmitted, with Hi the separated (three-gauge) incident "
             "height, sph_Hi_cm; the paper does not state its normalisation, this one reproduces "
-            "every row of Table 5 from Table 4 within 0.01 (NOTES.md). diff_ = ours - paper. "
+            "every row of Table 5 from Table 4 within 0.01 (tests/unit/test_reflection.py). diff_ = ours - paper. "
             "E_loss is not all lost at the body: it also holds what the waves lose on their way "
             "from W1-W2 to W3, metres apart (the empty tank's first harmonic decays by about "
-            "5 %/m of height here, see the README's wave-tank notes). "
+            "5 %/m of height here, see docs/validation.md). "
             + _spacing_text(immersion))
     return _write_floating(table5_frame, immersion, "Table 5: floating body, energy fluxes against immersion d1",
                            text, csv_path, md_path)
@@ -355,7 +355,7 @@ def table_length(length, csv_path, md_path):
             "(results/<profile>/studies/length.nc) and there is no paper column; paper_mass_kg is "
             "the body's mass from Table 3. The paper names lf/L = 0.09, 0.41 and 0.63; the points "
             "0.26, 0.38, 0.50, 0.52 (lf = 0.40, 0.58, 0.77, 0.80 m at T = 1.0 s) are inferred from "
-            "Table 3 (NOTES.md). Hi, Hr are the three-gauge separated incident and reflected heights, "
+            "Table 3 (docs/assumptions.md). Hi, Hr are the three-gauge separated incident and reflected heights, "
             "Hr_2p the two-point one, Ht1, Ht2 the transmitted harmonics at W3, Ct1 = Ht1 / 8 cm, "
             "reflection_coefficient = Hr/Hi, E_ the energy fluxes normalised by the incident flux. "
             + _spacing_text(length))
@@ -420,8 +420,7 @@ def table_density(density, csv_path, md_path):
             "sample); tension_wave_fraction is the share of the tension's variance at the wave's first "
             "three harmonics. The rest is broadband noise above 4 Hz (sub-millimetre jitter of the body in "
             "the particles' load, which the lines' kt = 1e6 N/m turns into hundreds of N/m): it sets the "
-            "peaks, so read the tension by tension_mean and tension_amplitude_1 (README, results/quick, "
-            "\"Line tensions\"). "
+            "peaks, so read the tension by tension_mean and tension_amplitude_1 (docs/validation.md). "
             "The text of Fig. 14 names 700 kg/m3 twice; the three densities are 400, 550, 700 (Table 3).")
     return _write(df, src, "Density study: waves, motions and line tensions against body density",
                   text, csv_path, md_path, ds=density)

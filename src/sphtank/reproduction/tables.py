@@ -86,7 +86,7 @@ def dam_break_front(run, scene, reference_path, csv_path, md_path):
           f"**{stats['max_abs_error_pct']:.2f} %** at {stats['max_at_s']:.3f} s (the engine issue asks for 5 %). "
           "Points whose front lies within 2h of the end wall, or beyond the run, are listed but not compared. "
           "The SPH front leads the experiment at 0.2-0.4 s and the lead grows as dx falls "
-          "(README, engine notes).\n\n"
+          "(docs/validation.md).\n\n"
           + table.round({"reference_m": 3, "sph_m": 3, "error_pct": 2, "time_s": 4}).to_markdown(index=False)
           + "\n")
     md += provenance_details(provenance_comment(run.attrs, prefix="").splitlines(), code=True)
@@ -107,7 +107,7 @@ def still_water_checks(run, scene, csv_path, md_path):
           f"{int(table.within.sum())} of {len(table)} checks within their bounds. Pressures and the speed are "
           "in % of their references (rho0 g (d - y) and sqrt(g d)); the mass must hold to round-off. "
           "From the plain lattice the bottom row slides into the bed's hollows at 1-2 s and the peak "
-          "speed reaches 2.2 % of sqrt(g d) at dx = 0.02 (README, engine notes).\n\n"
+          "speed reaches 2.2 % of sqrt(g d) at dx = 0.02 (docs/validation.md).\n\n"
           + table.round({"sph": 4}).to_markdown(index=False) + "\n")
     md += provenance_details(provenance_comment(run.attrs, prefix="").splitlines(), code=True)
     write_text(md, md_path)

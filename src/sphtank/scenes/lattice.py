@@ -42,7 +42,7 @@ def lattice_mass(scene: Scene, rho):
     rho dx^2 (numerics.particle_mass = hydrostatic: each particle's volume m/rho is its
     lattice cell, so the initial state is the compressed column at rest) or rho0 dx^2
     (reference, SPHysics: volumes up to rho0 g d / c0^2 short of dx^2 at the bed, and the
-    column settles with pressures about 2 % above hydrostatic; README, engine notes)."""
+    column settles with pressures about 2 % above hydrostatic; docs/validation.md)."""
     dx2 = scene.numerics.dx**2
     if scene.numerics.particle_mass == "hydrostatic":
         return np.asarray(rho, dtype=float) * dx2
@@ -67,7 +67,7 @@ def tank_walls(scene: Scene):
 
     (A first layer staggered by dx/2 along the wall, so that the fluid rests in its
     hollows, was tried: the fluid then settles by 1-4 mm at the start and still water
-    is no calmer; see the README's engine notes.)
+    is no calmer; see docs/validation.md.)
     """
     t, n, w, f = scene.tank, scene.numerics, scene.water, scene.fluid
     dx = n.dx

@@ -717,7 +717,7 @@ def _check_sinking_bodies(doc: dict, derived: dict, problems: list) -> None:
 
 def _check_moorings(doc: dict, derived: dict, problems: list) -> None:
     """Each line: a free body, a fairlead on it, an anchor in the tank; the pretensions of
-    the auto lines balance each body's net buoyancy in still water (method.md Decisions)."""
+    the auto lines balance each body's net buoyancy in still water (docs/method.md 6.7)."""
     from sphtank.scenes import moorings as mooring
     from sphtank.theory.eos import hydrostatic_density
 

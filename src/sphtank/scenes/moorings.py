@@ -1,6 +1,6 @@
 """Mooring lines in a scene: where a line at an angle meets the bed, and the pretensions
 that hold a body in still-water equilibrium at its initial position (the paper's light
-spring model, method.md Decisions).  SI units per unit width: forces N/m, stiffness N/m
+spring model, docs/method.md 6.7).  SI units per unit width: forces N/m, stiffness N/m
 per m, lengths m.  The tension law in time is solver.moorings."""
 from __future__ import annotations
 
@@ -25,7 +25,7 @@ class PretensionError(ValueError):
 def solve_pretensions(fairleads, anchors, fixed, cog, net_vertical, buoyancy_moment=0.0, tol=1e-9):
     """Pretensions T0 of the lines with fixed[i] = None ("auto") so that, with the other
     lines at their given T0, the lines balance the body's net buoyancy in still water
-    (method.md Decisions: the vertical components carry buoyancy minus weight, the
+    (docs/method.md 6.7: the vertical components carry buoyancy minus weight, the
     horizontal components cancel):
         sum_i T_i e_i + (0, net_vertical) = 0,
     with e_i the unit vector from fairlead to anchor and net_vertical = buoyancy - weight

@@ -65,7 +65,7 @@ properties:
           hydrostatic: m = rho(y) dx^2 with the initial hydrostatic density (2.6), so that every
           particle's volume m/rho is its lattice cell; reference: m = rho0 dx^2 (SPHysics,
           DualSPHysics), whose volumes are up to rho0 g d / c0^2 too small at the bed.
-          Body particles always have m = rho0 dx^2 (method.md Decisions).
+          Body particles always have m = rho0 dx^2 (docs/method.md 6.1).
       negative_pressure:
         enum: [near_boundaries, all, keep]
         default: near_boundaries
@@ -82,7 +82,7 @@ properties:
         type: object
         additionalProperties: false
         default: {}
-        description: density correction of boundary particles (method.md 5, Decisions)
+        description: density correction of boundary particles (docs/method.md 5)
         properties:
           form: {enum: [mean_hydrostatic, shepard, complement, none], default: mean_hydrostatic,
                  description: "mean_hydrostatic = reading (B) 5.7; shepard = 5.2-5.3; complement = reading (A) 5.6"}
@@ -210,7 +210,7 @@ properties:
     default: []
     description: >-
       mooring lines: each a tension-only linear spring from a fairlead on a body to a fixed
-      anchor, T = max(0, T0 + k (l - l_initial)) + c dl/dt when taut (method.md Decisions)
+      anchor, T = max(0, T0 + k (l - l_initial)) + c dl/dt when taut (docs/method.md 6.7)
     items:
       type: object
       additionalProperties: false

@@ -1,4 +1,4 @@
-"""Wave calibration in the empty tank (NOTES.md, case 2): tune the piston stroke until
+"""Wave calibration in the empty tank (the paper's validation case 2): tune the piston stroke until
 the wave height at the structure's position equals the target.
 
 Each run measures the first-harmonic height H1 at x_target over the steady periods

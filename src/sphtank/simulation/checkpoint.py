@@ -24,10 +24,10 @@ from sphtank.solver.kernels.cells import CELL_ORDER
 
 log = logging.getLogger("sphtank")
 
-FORMAT = 2  # 1 was a pickle (before 2026-12); such files are ignored
+FORMAT = 3  # 1 was a pickle (before 2026-12), 2 named p/rho^2 "pr"; a run finding an older one starts from t = 0
 NAME = "checkpoint.npz"
 MODEL_ARRAYS = ("cell_of", "cell_start", "cell_fluid", "nbr", "nbr_count", "nbr_moving", "near_boundary",
-                "pressure", "pr", "cs")
+                "pressure", "p_over_rho2", "cs")
 MODEL_SCALARS = ("time", "steps", "sorts", "evaluations", "_moved", "_last_step_move", "last_dt",
                  "stable_dt")
 WAVEMAKER_STATE = ("deviation", "correction", "t_step", "last_eta_reflected", "last_signal", "stages",
@@ -94,7 +94,7 @@ def _checksum(arrays: dict) -> str:
 def save(sim, path):
     m = sim.model
     state = {
-        "f": m.p.f, "i": m.p.i,
+        "f": m.particles.f, "i": m.particles.i,
         "arrays": {k: getattr(m, k) for k in MODEL_ARRAYS},
         "scalars": {k: getattr(m, k) for k in MODEL_SCALARS},
         "limits": np.asarray(m.limits, dtype=float),
@@ -159,12 +159,12 @@ def restore(sim, path) -> bool:
         log.warning(f"{path} belongs to another version of the scene ({meta['scene_hash']} != "
                     f"{m.scene.hash()}): starting from t = 0")
         return False
-    if data["f"].shape != m.p.f.shape:
-        log.warning(f"{path}: {data['f'].shape[1]} particles, the scene has {m.p.f.shape[1]}: starting from t = 0")
+    if data["f"].shape != m.particles.f.shape:
+        log.warning(f"{path}: {data['f'].shape[1]} particles, the scene has {m.particles.f.shape[1]}: starting from t = 0")
         return False
     state = {k: _unflatten(data, k) for k in ("arrays", "scalars", "wavemaker", "writers", "bodies")}
-    m.p.f[:] = data["f"]
-    m.p.i[:] = data["i"]
+    m.particles.f[:] = data["f"]
+    m.particles.i[:] = data["i"]
     for k, v in state["arrays"].items():
         a = getattr(m, k)
         if a.shape != v.shape:
@@ -183,7 +183,7 @@ def restore(sim, path) -> bool:
         setattr(m.wavemaker, k, v.copy() if isinstance(cur, np.ndarray) else type(cur)(v))
     if m.bodies is not None:
         m.bodies.load_state(state["bodies"])
-        m.bodies.refresh_index(m.p)
+        m.bodies.refresh_index(m.particles)
     for name, st in state["writers"].items():
         if name in sim.outputs:
             sim.outputs[name].load_state(st)

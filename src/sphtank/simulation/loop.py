@@ -143,14 +143,14 @@ class Simulation:
         return {"status": status, "wall_time_s": round(self.wall_time, 3), "steps": int(m.steps),
                 "pair_evaluations": int(m.evaluations), "sorts": int(m.sorts),
                 "simulated_time_s": float(m.time), "stop_time_s": self.stop_time,
-                "particles": int(m.p.n),
+                "particles": int(m.particles.n),
                 # kernel signatures loaded from numba's cache / compiled in this process
-                # (bitwise equality between runs holds where both loaded: README, engine layout)
+                # (bitwise equality between runs holds where both loaded: docs/performance.md)
                 "numba_kernels_from_cache": loaded, "numba_kernels_compiled": compiled}
 
     def _check(self):
         m = self.model
-        p = m.p
+        p = m.particles
         code, i, value = checks.guard(p.x, p.y, p.vx, p.vy, p.rho, p.kind, *self._guard_args)
         if code == checks.OK:
             return
@@ -167,7 +167,7 @@ class Simulation:
             what = "passed through a wall"
         else:
             qty = "rho"
-            what = (f"density {value:.2f} kg/m3 deviates {abs(value / m.k.rho0 - 1):.3f} from rho0, "
+            what = (f"density {value:.2f} kg/m3 deviates {abs(value / m.const.rho0 - 1):.3f} from rho0, "
                     f"beyond numerics.density_bound = {m.scene.numerics.density_bound}")
         msg = (f"run unstable at t = {m.time:.6f} s, step {m.steps} (dt = {m.last_dt:.3e} s): "
                f"{where}: {what}")

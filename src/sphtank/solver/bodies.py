@@ -1,4 +1,4 @@
-"""Free rigid bodies (sway, heave, roll) and their mooring lines (method.md 6, Decisions).
+"""Free rigid bodies (sway, heave, roll) and their mooring lines (docs/method.md 6).
 
 The state of each free body is q = (X_G, Y_G, theta) and its rate v = (U, W, Omega):
 centre of gravity (m), roll angle (rad, anticlockwise positive) and their rates.  Each
@@ -41,7 +41,7 @@ class RigidBodies:
         self.v = np.zeros((nb, 3))
         self.q_o = np.zeros((nb, 3))  # start-of-step state (two-stage schemes)
         self.v_o = np.zeros((nb, 3))
-        self.v_old = np.zeros((nb, 3))  # Verlet: v^{n-1}
+        self.v_previous = np.zeros((nb, 3))  # Verlet: v^{n-1}
         self.acc = np.zeros((nb, 3))
         self.loads = np.zeros((nb, 3))  # hydrodynamic Fx, Fy (N/m), M about G (N m/m)
         self.slot_of_kind = np.full(len(scene.bodies), -1, dtype=np.int64)
@@ -102,7 +102,7 @@ class RigidBodies:
     def accelerate(self, m):
         """Accelerations from the current rates of the body particles (6.1-6.3): two
         kernels and no array made, once per rate evaluation."""
-        p = m.p
+        p = m.particles
         moving_body_loads(self.index, self.slot, p.x, p.y, m.ax, m.ay, p.mass, self.q, self.loads)
         body_accelerations(self.loads, self.line_forces(), self.mass, self.inertia, self.gravity,
                            self.free, self.acc)
@@ -128,8 +128,8 @@ class RigidBodies:
         Euler step v^{n+1} = v^n + dt a^n (7.5)."""
         v_n = self.v.copy()
         self.q += dt * v_n + 0.5 * dt * dt * self.acc
-        self.v[:] = v_n + dt * self.acc if euler else self.v_old + 2.0 * dt * self.acc
-        self.v_old[:] = v_n
+        self.v[:] = v_n + dt * self.acc if euler else self.v_previous + 2.0 * dt * self.acc
+        self.v_previous[:] = v_n
 
     def place(self, p):
         """Body particles at the rigid position of the current state (6.5)."""
@@ -147,7 +147,7 @@ class RigidBodies:
         return None
 
     # ------------------------------------------------------------ checkpoints
-    STATE = ("q", "v", "q_o", "v_o", "v_old", "acc", "loads", "tension")
+    STATE = ("q", "v", "q_o", "v_o", "v_previous", "acc", "loads", "tension")
 
     def state(self):
         return {k: getattr(self, k).copy() for k in self.STATE}

@@ -58,18 +58,18 @@ def symplectic_correct(kind, dt, x, y, vx, vy, rho, xo, yo, vxo, vyo, rho_o, ax,
 
 
 @njit(cache=True, parallel=True)
-def verlet_update(kind, dt, euler, x, y, vx, vy, rho, vx_old, vy_old, rho_old, ax, ay, drho, xsx, xsy):
+def verlet_update(kind, dt, euler, x, y, vx, vy, rho, vx_previous, vy_previous, rho_previous, ax, ay, drho, xsx, xsy):
     """Verlet (7.4): v^{n+1} = v^{n-1} + 2 dt F^n, r^{n+1} = r^n + dt v^n + dt^2 F^n / 2,
     rho^{n+1} = rho^{n-1} + 2 dt D^n; with euler = True the decoupling step (7.5)
-    v^{n+1} = v^n + dt F^n, rho^{n+1} = rho^n + dt D^n.  The *_old arrays hold the
+    v^{n+1} = v^n + dt F^n, rho^{n+1} = rho^n + dt D^n.  The *_previous arrays hold the
     n-1 state and are advanced to n."""
     for i in prange(x.shape[0]):
         r = rho[i]
         if euler:
             rho[i] = r + dt * drho[i]
         else:
-            rho[i] = rho_old[i] + 2.0 * dt * drho[i]
-        rho_old[i] = r
+            rho[i] = rho_previous[i] + 2.0 * dt * drho[i]
+        rho_previous[i] = r
         if kind[i] == FLUID:
             ux = vx[i]
             uy = vy[i]
@@ -79,10 +79,10 @@ def verlet_update(kind, dt, euler, x, y, vx, vy, rho, vx_old, vy_old, rho_old, a
                 vx[i] = ux + dt * ax[i]
                 vy[i] = uy + dt * ay[i]
             else:
-                vx[i] = vx_old[i] + 2.0 * dt * ax[i]
-                vy[i] = vy_old[i] + 2.0 * dt * ay[i]
-            vx_old[i] = ux
-            vy_old[i] = uy
+                vx[i] = vx_previous[i] + 2.0 * dt * ax[i]
+                vy[i] = vy_previous[i] + 2.0 * dt * ay[i]
+            vx_previous[i] = ux
+            vy_previous[i] = uy
 
 
 def stable_dt(cfl, h, fmax, cmax, mumax):
@@ -95,10 +95,10 @@ def stable_dt(cfl, h, fmax, cmax, mumax):
 def _half_step(m, dt):
     """The shared first stage of both two-evaluation schemes: save phi^n, predict
     phi^{n+1/2} = phi^n + (dt/2) Phi^n (7.1 = 7.6), close the density and evaluate there."""
-    p = m.p
-    save_state(p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old, p.vy_old, p.rho_old)
-    euler_from(p.kind, 0.5 * dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
-               p.vy_old, p.rho_old, *m.rates)
+    p = m.particles
+    save_state(p.x, p.y, p.vx, p.vy, p.rho, p.x_stored, p.y_stored, p.vx_stored, p.vy_stored, p.rho_stored)
+    euler_from(p.kind, 0.5 * dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_stored, p.y_stored, p.vx_stored,
+               p.vy_stored, p.rho_stored, *m.rates)
     if m.bodies is not None:
         m.bodies.save()
         m.bodies.euler_from(0.5 * dt)
@@ -115,10 +115,10 @@ class PredictorCorrector:
     evaluations = 2
 
     def step(self, m, dt):
-        p = m.p
+        p = m.particles
         _half_step(m, dt)
-        euler_from(p.kind, dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
-                   p.vy_old, p.rho_old, *m.rates)
+        euler_from(p.kind, dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_stored, p.y_stored, p.vx_stored,
+                   p.vy_stored, p.rho_stored, *m.rates)
         if m.bodies is not None:
             m.bodies.euler_from(dt)
         m.move_boundaries(m.time + dt)
@@ -131,10 +131,10 @@ class Symplectic:
     evaluations = 2
 
     def step(self, m, dt):
-        p = m.p
+        p = m.particles
         _half_step(m, dt)
-        symplectic_correct(p.kind, dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_old, p.y_old, p.vx_old,
-                           p.vy_old, p.rho_old, *m.rates)
+        symplectic_correct(p.kind, dt, p.x, p.y, p.vx, p.vy, p.rho, p.x_stored, p.y_stored, p.vx_stored,
+                           p.vy_stored, p.rho_stored, *m.rates)
         if m.bodies is not None:
             m.bodies.symplectic(dt)
         m.move_boundaries(m.time + dt)
@@ -150,10 +150,10 @@ class Verlet:
         self.reset_every = reset_every
 
     def step(self, m, dt):
-        p = m.p
+        p = m.particles
         euler = m.steps == 0 or (m.steps % self.reset_every) == 0
-        verlet_update(p.kind, dt, euler, p.x, p.y, p.vx, p.vy, p.rho, p.vx_old, p.vy_old,
-                      p.rho_old, *m.rates)
+        verlet_update(p.kind, dt, euler, p.x, p.y, p.vx, p.vy, p.rho, p.vx_stored, p.vy_stored,
+                      p.rho_stored, *m.rates)
         if m.bodies is not None:
             m.bodies.verlet(dt, euler)
         m.move_boundaries(m.time + dt)

@@ -23,7 +23,8 @@ from sphtank.solver.kernels.eos import update_pressure
 from sphtank.solver.kernels.interpolate import surface_elevation
 from sphtank.solver.kernels.paddle import move_flap, move_piston
 from sphtank.solver.kinds import BODY
-from sphtank.solver.kernels.rates import LIST_PAD, N_BSUM, Constants, build_neighbour_lists, padded_length, pair_rates, step_limits
+from sphtank.solver.kernels.rates import (LIST_PAD, N_BSUM, Constants, Neighbours, PairRates, PairState,
+                                          build_neighbour_lists, padded_length, pair_rates, step_limits)
 from sphtank.solver.particles import Particles
 
 SKIN = 0.1  # cell list skin in units of h: re-sort when particles may have moved skin/2
@@ -33,7 +34,7 @@ class Model:
     def __init__(self, scene: Scene, particles: Particles | None = None):
         self.scene = scene
         num, fl = scene.numerics, scene.fluid
-        self.p = p = particles if particles is not None else build(scene)
+        self.particles = p = particles if particles is not None else build(scene)
         n = p.n
         h = num.h
         self.h = h
@@ -48,7 +49,7 @@ class Model:
         y1 = max(scene.tank.height, scene.water.depth) + 2.0 * h
         ncx = int(math.ceil((x1 - x0) / s))
         ncy = int(math.ceil((y1 - y0) / s))
-        self.k = Constants(h=h, inv_h=1.0 / h, four_h2=4.0 * h * h, ad=ad, fc=fc, eta2=0.01 * h * h,
+        self.const = Constants(h=h, inv_h=1.0 / h, four_h2=4.0 * h * h, ad=ad, fc=fc, eta2=0.01 * h * h,
                            alpha=num.alpha, rho0=fl.reference_density, c0=scene.c0, b=scene.eos_b,
                            gamma=fl.gamma, gx=0.0, gy=-fl.gravity, xsph=num.xsph_epsilon, ddt=num.density_diffusion,
                            ddt_c=2.0 * num.density_diffusion * h * scene.c0,
@@ -65,7 +66,7 @@ class Model:
         self._fscratch = np.zeros_like(p.f)
         self._iscratch = np.zeros_like(p.i)
         self.pressure = np.zeros(n)
-        self.pr = np.zeros(n)  # p / rho^2
+        self.p_over_rho2 = np.zeros(n)  # p / rho^2
         self.cs = np.zeros(n)  # local sound speed
         self.ax, self.ay, self.drho = np.zeros(n), np.zeros(n), np.zeros(n)
         self.xsx, self.xsy = np.zeros(n), np.zeros(n)
@@ -120,20 +121,20 @@ class Model:
         return self.near_boundary if self._clip_all is None else self._clip_all
 
     def eos(self):
-        update_pressure(self.p.rho, self.k.rho0, self.k.b, self.k.gamma, self.k.c0, self.clip,
-                        self.pressure, self.pr, self.cs)
+        update_pressure(self.particles.rho, self.const.rho0, self.const.b, self.const.gamma, self.const.c0, self.clip,
+                        self.pressure, self.p_over_rho2, self.cs)
 
     def sort(self):
         """Sort particles by cell and rebuild the cell list."""
-        p, k = self.p, self.k
-        sort_by_cell(p.x, p.y, p.kind, k.x0, k.y0, k.inv_s, k.ncx, k.ncy, self.cell_of,
+        p, const = self.particles, self.const
+        sort_by_cell(p.x, p.y, p.kind, const.x0, const.y0, const.inv_s, const.ncx, const.ncy, self.cell_of,
                      self.cell_start, self.cell_fluid, self._order, self._counts)
         permute_rows(p.f, self._order, self._fscratch)
         permute_rows(p.i, self._order, self._iscratch)
         if self.bodies is not None:
             self.bodies.refresh_index(p)
         while True:
-            longest = build_neighbour_lists(p.x, p.y, p.kind, self.cell_of, self.cell_start, k,
+            longest = build_neighbour_lists(p.x, p.y, p.kind, self.cell_of, self.cell_start, const,
                                             self._reach2, self.nbr, self.nbr_count, self.nbr_moving,
                                             self.near_boundary)
             if longest < self.nbr.shape[1]:   # complete only below the width
@@ -145,12 +146,16 @@ class Model:
         self.sorts += 1
         self._moved = 0.0
 
+    def pair_state(self) -> PairState:
+        """The state the pair sums read, as views of the particles' rows (valid through sorts)."""
+        p = self.particles
+        return PairState(p.x, p.y, p.vx, p.vy, p.rho, p.mass, self.p_over_rho2, self.cs, p.kind)
+
     def evaluate(self):
         """Rates at the current state (one pair loop)."""
-        p = self.p
-        pair_rates(p.x, p.y, p.vx, p.vy, p.rho, p.mass, self.pr, self.cs, p.kind, self.nbr,
-                   self.nbr_count, self.nbr_moving, self.k, self.ax, self.ay, self.drho, self.xsx,
-                   self.xsy, self.mu_max, self.bsum)
+        p = self.particles
+        pair_rates(self.pair_state(), Neighbours(self.nbr, self.nbr_count, self.nbr_moving), self.const,
+                   PairRates(self.ax, self.ay, self.drho, self.xsx, self.xsy, self.mu_max, self.bsum))
         self.evaluations += 1
 
     def _rates_and_dt(self) -> float:
@@ -169,17 +174,17 @@ class Model:
 
     def add_gravity(self):
         """Gravity on the fluid, and the limits of the time step (7.9-7.10)."""
-        p, k = self.p, self.k
+        p, const = self.particles, self.const
         self.limits = step_limits(self.ax, self.ay, p.vx, p.vy, self.cs, self.mu_max, p.kind,
-                                  k.gx, k.gy)
+                                  const.gx, const.gy)
         return self.limits
 
     def close_density(self):
         """Boundary density correction and floor (method.md 5), then the EOS."""
-        p, k = self.p, self.k
+        p, const = self.particles, self.const
         bc = self.scene.numerics.boundary_correction
-        correct_boundary_density(p.rho, p.y, p.kind, self.bsum, self.form, bc.beta, k.rho0, k.c0,
-                                 k.b, k.gamma, -k.gy, self._uncorrected, self.clip)
+        correct_boundary_density(p.rho, p.y, p.kind, self.bsum, self.form, bc.beta, const.rho0, const.c0,
+                                 const.b, const.gamma, -const.gy, self._uncorrected, self.clip)
         self.eos()
 
     def accelerate_bodies(self):
@@ -191,11 +196,11 @@ class Model:
         """Boundary kinematics at time t: the paddle, if the scene has one (prescribed),
         and the particles of free bodies at their bodies' current state."""
         if self.bodies is not None:
-            self.bodies.place(self.p)
+            self.bodies.place(self.particles)
         if self.wavemaker is not None:
             value, rate = self.wavemaker.motion(t)
             self.paddle_motion = (value, rate)
-            p = self.p
+            p = self.particles
             if self._flap:
                 move_flap(p.x, p.y, p.vx, p.vy, p.x_ref, p.y_ref, p.kind, self.scene.wavemaker.x,
                           self.scene.wavemaker.hinge_height, value, rate)
@@ -209,11 +214,11 @@ class Model:
         absorption, no body dynamics); the fluid is stepped for `duration` with its
         velocities damped by exp(-dt/tau) each step, then set to rest.  Positions and
         densities keep what they reached: the lattice's bottom row, which starts above the
-        bed particles, has slid into their hollows (README, engine notes).  Time and step
+        bed particles, has slid into their hollows (docs/validation.md).  Time and step
         count start again from 0.  check(), if given, runs after every step (the guards).
         Returns the number of relaxation steps.
         """
-        p = self.p
+        p = self.particles
         held = self.bodies, self.wavemaker, self._absorbing
         self.bodies, self.wavemaker, self._absorbing = None, None, False
         steps = 0
@@ -221,13 +226,13 @@ class Model:
             while self.time < duration - 1e-12:
                 dt = min(self.prepare(), duration - self.time)
                 self.advance(dt)
-                settle_fluid(p.kind, p.vx, p.vy, p.vx_old, p.vy_old, math.exp(-dt / tau))
+                settle_fluid(p.kind, p.vx, p.vy, p.vx_stored, p.vy_stored, math.exp(-dt / tau))
                 steps += 1
                 if check is not None:
                     check()
         finally:
             self.bodies, self.wavemaker, self._absorbing = held
-        settle_fluid(p.kind, p.vx, p.vy, p.vx_old, p.vy_old, 0.0)
+        settle_fluid(p.kind, p.vx, p.vy, p.vx_stored, p.vy_stored, 0.0)
         self.time, self.steps, self.last_dt, self.stable_dt = 0.0, 0, 0.0, 0.0
         self.sort()  # the bodies' particle index follows the order the relaxation left
         return steps
@@ -241,9 +246,9 @@ class Model:
         if self.bodies is not None:
             self.accelerate_bodies()
         if self._absorbing:
-            p, k = self.p, self.k
+            p, const = self.particles, self.const
             surface_elevation(self._gauge_x, p.x, p.y, p.rho, p.mass, self.pressure, p.kind,
-                              self.cell_start, k, k.span, self.bounds[3], self._gauge_eta)
+                              self.cell_start, const, const.span, self.bounds[3], self._gauge_eta)
             self.wavemaker.start_step(self.time, dt, _mean_finite(self._gauge_eta) - self.scene.water.depth)
         self.stable_dt = dt
         return dt
@@ -256,7 +261,7 @@ class Model:
             self.wavemaker.end_step(dt)
         dz = self.scene.damping
         if dz is not None:
-            damp_velocities(self.p.x, self.p.vx, self.p.vy, self.p.kind, dz.x_start, dz.length,
+            damp_velocities(self.particles.x, self.particles.vx, self.particles.vy, self.particles.kind, dz.x_start, dz.length,
                             dz.strength, dt)
         move = dt * (vmax + dt * fmax)
         self._last_step_move = move

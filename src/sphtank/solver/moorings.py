@@ -1,5 +1,5 @@
 """Mooring lines in time: tension-only linear springs from a fairlead on a body to a fixed
-anchor (the paper's light spring model, method.md Decisions).  SI units per unit width."""
+anchor (the paper's light spring model, docs/method.md 6.7).  SI units per unit width."""
 from __future__ import annotations
 
 import numpy as np

@@ -13,8 +13,9 @@ from sphtank.solver.kinds import BODY, FLUID, KIND_NAMES, PADDLE, WALL
 
 FLOAT_FIELDS = ("x", "y", "vx", "vy", "rho", "mass",
                 "x_ref", "y_ref",  # reference position (paddle and body kinematics), m
-                "vx_old", "vy_old", "rho_old",  # previous or start-of-step state (integrators)
-                "x_old", "y_old")
+                "vx_stored", "vy_stored", "rho_stored",  # the integrator's stored state: v^{n-1}, rho^{n-1}
+                # (Verlet) or the start of the step (predictor-corrector, symplectic)
+                "x_stored", "y_stored")
 INT_FIELDS = ("kind", "pid")
 
 

@@ -197,7 +197,7 @@ class AbsorbingPiston:
         period = 2.0 * math.pi / omega
         self.depth, self.g = float(depth), float(g)
         k = linear_waves.wavenumber(period, depth, g)
-        self.k = float(k)
+        self.wavenumber = float(k)
         m1 = float(linear_waves.piston_height_to_stroke(k * depth))
         self.resonant = controller == "resonant"
         self.gain = omega / m1 if (gain == "frequency" or self.resonant) else math.sqrt(g / depth)
@@ -238,7 +238,7 @@ class AbsorbingPiston:
         xs = self.gauge_points
         period = 2.0 * math.pi / self.piston.omega
         near = np.asarray(linear_waves.piston_near_field(xs, period, self.depth, g=self.g))
-        return 1.0 / complex(np.mean(np.exp(1j * self.k * xs) - near))
+        return 1.0 / complex(np.mean(np.exp(1j * self.wavenumber * xs) - near))
 
     def _lowpass(self, w):
         return (1.0 + 1j * w * self.filter_time) ** (-self.filter_order)

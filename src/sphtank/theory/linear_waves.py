@@ -3,7 +3,7 @@
 Units are SI throughout: lengths in m, times in s, angles in rad, g in m/s^2.
 Depth d is the still-water depth, T the wave period, H the wave height (crest to
 trough), S0 the paddle stroke (peak-to-peak displacement).  Equation numbers refer
-to /work/shared/paper/method.md, section 8, unless stated otherwise.
+to docs/method.md, section 8, unless stated otherwise.
 
 All functions accept numpy arrays and broadcast their arguments; they return a
 Python float when every argument is a scalar.
@@ -126,8 +126,8 @@ def group_speed(period, depth, g=G):
 def group_speed_ratio(period, depth, harmonic=2, g=G):
     """Cg(m omega) / Cg(omega) with m = harmonic: the flux weight of a free m-th harmonic.
 
-    Used by the energy-flux balance of the parameter study (NOTES.md, "Energy flux
-    (Table 5)"); 0.4730 for T = 1 s, d = 0.6 m, m = 2.  Both group speeds are
+    Used by the energy-flux balance of the parameter study (the paper's Table 5);
+    0.4730 for T = 1 s, d = 0.6 m, m = 2.  Both group speeds are
     linear, with k from (8.1) at the respective frequency.
     """
     if not harmonic > 0:

@@ -694,10 +694,10 @@ def convergence(depth, breadth, period, draft=None, top=None, bottom=None,
 
 
 # ---------------------------------------------------------------------------
-# validation case 1 of the study (NOTES.md): fixed surface-piercing box
+# validation case 1 of the study (paper Sec. 4.1; docs/assumptions.md): fixed surface-piercing box
 # ---------------------------------------------------------------------------
 
-#: Case-1 set-up (NOTES.md, validation case 1): depth 0.6 m, box 0.63 m wide,
+#: Case-1 set-up (paper Sec. 4.1; docs/assumptions.md): depth 0.6 m, box 0.63 m wide,
 #: draft 0.075 m, T = 1.0 s and H = 0.04 m (T and H are the project's
 #: assumptions, the paper does not state them).
 CASE1 = {"depth": 0.6, "breadth": 0.63, "draft": 0.075, "period": 1.0, "height": 0.04}

@@ -29,7 +29,7 @@ def make(run, scene, window, path, face_gauges=(), face_decay=0.0):
         p = run.pressure.sel(probe=name).values[sel] - rho * g * (d - py)
         ax.plot(t[sel], p, lw=0.5, color="0.75", label="SPH (every 0.01 s)")
         # the particles' high-frequency pressure noise under the box (std 300-600 Pa at
-        # P4-P7, README) hides the wave: draw also the mean and first three harmonics of
+        # P4-P7, docs/validation.md) hides the wave: draw also the mean and first three harmonics of
         # the same series, fitted over the window (the ratio compares the first)
         try:
             fit = harmonic(t[sel], p, scene.wavemaker.wave_period, window=window, n_harmonics=3)

@@ -29,7 +29,7 @@ def cache_use() -> tuple[int, int]:
 
     A kernel compiled in the running process can round differently from the same kernel
     loaded from the cache (the pair loop's fastmath lets LLVM reassociate and contract), so
-    two runs of one scene are bitwise equal only where both loaded (README, engine layout).
+    two runs of one scene are bitwise equal only where both loaded (docs/performance.md).
     run.nc records both counts for that reason."""
     stats = [d.stats for d in _dispatchers()]
     return (sum(sum(st.cache_hits.values()) for st in stats),

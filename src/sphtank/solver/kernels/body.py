@@ -61,7 +61,7 @@ def place_body_particles(index, slot, x_ref, y_ref, q, v, x, y, vx, vy):
 @njit(cache=True, inline="always")
 def line_tension(length, rate, initial_length, pretension, stiffness, damping):
     """T = max(0, T0 + k (l - l_initial) + c dl/dt), the damping only on a taut line: the
-    paper's light spring, tension only (method.md Decisions), N/m per m of width."""
+    paper's light spring, tension only (docs/method.md 6.7), N/m per m of width."""
     spring = pretension + stiffness * (length - initial_length)
     t = spring + damping * rate if spring > 0.0 else 0.0
     return max(t, 0.0)
@@ -69,7 +69,7 @@ def line_tension(length, rate, initial_length, pretension, stiffness, damping):
 
 @njit(cache=True)
 def line_loads(q, v, line_body, line_local, line_anchor, line_l0, line_t0, line_k, line_c, tension, out):
-    """The mooring lines' tensions and loads (method.md Decisions: light linear springs,
+    """The mooring lines' tensions and loads (docs/method.md 6.7: light linear springs,
     tension only): for line l on body s, fairlead r_l = R_G + Rot(theta) r_l^body moving at
     V + Omega x (r_l - R_G), length l and unit vector e from fairlead to anchor,
     T = max(0, T0 + k (l - l0) + c dl/dt) with the damping only on a taut line; out[s] =

@@ -1,4 +1,4 @@
-"""Density correction of dynamic boundary particles (method.md 4-5, Decisions)."""
+"""Density correction of dynamic boundary particles (docs/method.md 4-5)."""
 from numba import njit, prange
 
 from sphtank.solver.kernels.eos import tait_density
@@ -15,14 +15,14 @@ def correct_boundary_density(rho, y, kind, bsum, form, beta, rho0, c0, b, gamma,
     """Blend each boundary particle's continuity density with the fluid estimate,
     rho_b <- (1 - beta) rho_b + beta rho*   (5.4), then floor rho_b >= rho0 (section 4).
 
-    form 1, mean_hydrostatic (5.7, the Decisions' default):
+    form 1, mean_hydrostatic (5.7, the default):
         rho* = (1/N) sum_F rho_j + rho0 g (ybar_F - y_b) / c0^2
     form 2, shepard (5.2-5.3): rho* = EoS^-1( sum_F (p_j + rho_j g.(r_b - r_j)) W V_j / sum_F W V_j )
     form 3, complement (5.6): rho* = sum_F m_j W + rho0 (1 - sum_F V_j W)
     A boundary particle with no fluid neighbour keeps its continuity density, and so does
     one whose kind k has uncorrected[k] != 0 (the particles of free bodies, by default:
     the blend makes their pressure follow the fluid instead of their own compression, and
-    a free body's heave on the compressible water then gains energy; README).
+    a free body's heave on the compressible water then gains energy; docs/scenes.md).
     A fluid particle whose pressure the momentum equation clips (clip[i] != 0: next to a
     boundary, numerics.negative_pressure) gets the boundary particles' floor rho >= rho0 too:
     fluid in contact with a boundary is never in tension, and its density keeps no memory

@@ -18,13 +18,13 @@ def damp_velocities(x, vx, vy, kind, x_start, length, beta_max, dt):
 
 
 @njit(cache=True, parallel=True)
-def settle_fluid(kind, vx, vy, vx_old, vy_old, factor):
-    """Relaxation before t = 0 (numerics.relaxation_time; not in method.md, see the README's
-    engine notes): every fluid velocity, current and previous, times factor = exp(-dt/tau)."""
+def settle_fluid(kind, vx, vy, vx_stored, vy_stored, factor):
+    """Relaxation before t = 0 (numerics.relaxation_time; not in docs/method.md, see
+    docs/assumptions.md): every fluid velocity, current and previous, times factor = exp(-dt/tau)."""
     for i in prange(kind.shape[0]):
         if kind[i] != FLUID:
             continue
         vx[i] *= factor
         vy[i] *= factor
-        vx_old[i] *= factor
-        vy_old[i] *= factor
+        vx_stored[i] *= factor
+        vy_stored[i] *= factor

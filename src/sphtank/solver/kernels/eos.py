@@ -15,9 +15,9 @@ def tait_density(p, rho0, b, gamma):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def update_pressure(rho, rho0, b, gamma, c0, clip, p, pr, cs):
+def update_pressure(rho, rho0, b, gamma, c0, clip, p, p_over_rho2, cs):
     """p (2.1), p/rho^2 for the momentum sum (3.2), local sound speed c0 (rho/rho0)^((gamma-1)/2) (2.4).
-    Where clip[i] != 0, pr = max(p, 0)/rho^2: particle i pulls on no neighbour (the
+    Where clip[i] != 0, p_over_rho2 = max(p, 0)/rho^2: particle i pulls on no neighbour (the
     modes of numerics.negative_pressure set clip).  Boundary particles are floored at rho0,
     so this only changes fluid in tension.
     gamma = 7 (the paper's) takes products instead of pow."""
@@ -35,7 +35,7 @@ def update_pressure(rho, rho0, b, gamma, c0, clip, p, pr, cs):
             ci = c0 * s**e
         p[i] = pi
         if clip[i] != 0 and pi < 0.0:
-            pr[i] = 0.0
+            p_over_rho2[i] = 0.0
         else:
-            pr[i] = pi / (r * r)
+            p_over_rho2[i] = pi / (r * r)
         cs[i] = ci

@@ -7,37 +7,37 @@ import numpy as np
 from numba import njit
 
 from sphtank.solver.kernels.cells import cell_xy
+from sphtank.solver.kernels.terms import kernel_shape, shepard_volume_weight, wendland
 from sphtank.solver.kinds import FLUID
 
 
 @njit(cache=True)
-def _fluid_sums(px, py, x, y, rho, mass, p, kind, cell_start, k, span, g_corr):
+def _fluid_sums(px, py, x, y, rho, mass, p, kind, cell_start, const, span, g_corr):
     """sum_F V_j W and sum_F (p_j + rho_j g_corr (y_j - py)) V_j W over fluid j around the
     point (px, py); g_corr = 0 gives the plain sum_F p_j V_j W."""
-    cix, ciy = cell_xy(px, py, k.x0, k.y0, k.inv_s, k.ncx, k.ncy)
+    cix, ciy = cell_xy(px, py, const.x0, const.y0, const.inv_s, const.ncx, const.ncy)
     sw = 0.0
     spw = 0.0
-    for ix in range(max(cix - span, 0), min(cix + span, k.ncx - 1) + 1):
-        col = ix * k.ncy
+    for ix in range(max(cix - span, 0), min(cix + span, const.ncx - 1) + 1):
+        col = ix * const.ncy
         for j in range(cell_start[col + max(ciy - span, 0)],
-                       cell_start[col + min(ciy + span, k.ncy - 1) + 1]):
+                       cell_start[col + min(ciy + span, const.ncy - 1) + 1]):
             if kind[j] != FLUID:
                 continue
             dx = px - x[j]
             dy = py - y[j]
             r2 = dx * dx + dy * dy
-            if r2 >= k.four_h2:
+            if r2 >= const.four_h2:
                 continue
-            q = np.sqrt(r2) * k.inv_h
-            t = 1.0 - 0.5 * q
-            vw = k.ad * t * t * t * t * (2.0 * q + 1.0) * mass[j] / rho[j]
+            q = np.sqrt(r2) * const.inv_h
+            vw = shepard_volume_weight(wendland(kernel_shape(q), q, const.ad), mass[j], rho[j])
             sw += vw
             spw += (p[j] + rho[j] * g_corr * (y[j] - py)) * vw
     return sw, spw
 
 
 @njit(cache=True)
-def probe_pressure(px, py, x, y, rho, mass, p, kind, cell_start, k, span, g_corr, out_p, out_w):
+def probe_pressure(px, py, x, y, rho, mass, p, kind, cell_start, const, span, g_corr, out_p, out_w):
     """Fluid-only Shepard pressure at each probe:
 
         p(x) = sum_F (p_j + rho_j g_corr (y_j - y)) V_j W / sum_F V_j W
@@ -53,36 +53,36 @@ def probe_pressure(px, py, x, y, rho, mass, p, kind, cell_start, k, span, g_corr
     a wall or the free surface, 0 dry).  A probe with coverage below 0.1 is dry: p = 0.
     """
     for m in range(px.shape[0]):
-        sw, spw = _fluid_sums(px[m], py[m], x, y, rho, mass, p, kind, cell_start, k, span, g_corr)
+        sw, spw = _fluid_sums(px[m], py[m], x, y, rho, mass, p, kind, cell_start, const, span, g_corr)
         out_w[m] = sw
         out_p[m] = spw / sw if sw >= 0.1 else 0.0
 
 
 @njit(cache=True)
-def surface_elevation(gx, x, y, rho, mass, p, kind, cell_start, k, span, y_top, out_y):
+def surface_elevation(gx, x, y, rho, mass, p, kind, cell_start, const, span, y_top, out_y):
     """Free surface height at each gauge x: the highest y where the fluid coverage
     sum_F V_j W(x, y) crosses 1/2 (a half-space gives exactly 1/2 on its boundary),
     found by a downward scan in steps of h/4 and 30 bisections.  NaN where the column is dry."""
-    step = 0.25 * k.h
+    step = 0.25 * const.h
     for m in range(gx.shape[0]):
         xg = gx[m]
         # top of the fluid in this column: the cell columns within span of the gauge hold
         # every particle within 2h of it (each has moved less than the skin since the sort)
-        cix, _ = cell_xy(xg, k.y0, k.x0, k.y0, k.inv_s, k.ncx, k.ncy)
+        cix, _ = cell_xy(xg, const.y0, const.x0, const.y0, const.inv_s, const.ncx, const.ncy)
         ymax = -1e30
-        for ix in range(max(cix - span, 0), min(cix + span, k.ncx - 1) + 1):
-            for j in range(cell_start[ix * k.ncy], cell_start[(ix + 1) * k.ncy]):
-                if kind[j] == FLUID and abs(x[j] - xg) < 2.0 * k.h and y[j] > ymax:
+        for ix in range(max(cix - span, 0), min(cix + span, const.ncx - 1) + 1):
+            for j in range(cell_start[ix * const.ncy], cell_start[(ix + 1) * const.ncy]):
+                if kind[j] == FLUID and abs(x[j] - xg) < 2.0 * const.h and y[j] > ymax:
                     ymax = y[j]
         out_y[m] = np.nan
         if ymax < -1e29:
             continue
-        yu = min(ymax + 2.0 * k.h, y_top)
+        yu = min(ymax + 2.0 * const.h, y_top)
         yl = yu
         found = False
-        while yl > k.y0:
+        while yl > const.y0:
             yl = yu - step
-            sw, _ = _fluid_sums(xg, yl, x, y, rho, mass, p, kind, cell_start, k, span, 0.0)
+            sw, _ = _fluid_sums(xg, yl, x, y, rho, mass, p, kind, cell_start, const, span, 0.0)
             if sw >= 0.5:
                 found = True
                 break
@@ -91,7 +91,7 @@ def surface_elevation(gx, x, y, rho, mass, p, kind, cell_start, k, span, y_top, 
             continue
         for _ in range(30):
             ym = 0.5 * (yl + yu)
-            sw, _ = _fluid_sums(xg, ym, x, y, rho, mass, p, kind, cell_start, k, span, 0.0)
+            sw, _ = _fluid_sums(xg, ym, x, y, rho, mass, p, kind, cell_start, const, span, 0.0)
             if sw >= 0.5:
                 yl = ym
             else:

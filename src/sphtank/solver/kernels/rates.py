@@ -10,6 +10,9 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit, prange
 
+from sphtank.solver.kernels.terms import (boundary_pressure, continuity, density_diffusion, kernel_shape,
+                                          momentum_coefficient, monaghan_viscosity, shepard_volume_weight,
+                                          viscosity_mu, wendland, wendland_gradient, xsph_weight)
 from sphtank.solver.kinds import BODY, FLUID
 
 # rows of the boundary-sum array bsum (fluid neighbours of a boundary particle)
@@ -46,9 +49,55 @@ class Constants(NamedTuple):
     skin: float  # cell-list skin, m: particles move less than skin/2 between sorts
 
 
+# The kernels take the state, the neighbours and the rates as named tuples. A parallel kernel
+# reads each array out of its tuple by attribute, into a local, before its prange loop:
+# numba 0.68's parfors silently drop the writes to an array unpacked from a tuple
+# (`a, b = t`) or indexed through one inside the loop (`t.a[i] = ...`), numba issue 2651's
+# family; test_engine.py's fast-against-reference test catches it.
+class PairState(NamedTuple):
+    """The particle state the pair sums read (rows of Particles and the EOS's outputs)."""
+
+    x: np.ndarray  # m
+    y: np.ndarray
+    vx: np.ndarray  # m/s
+    vy: np.ndarray
+    rho: np.ndarray  # kg/m3
+    mass: np.ndarray  # kg per m of width
+    p_over_rho2: np.ndarray  # p / rho^2, m^5 / (kg s^2), max(p, 0)/rho^2 where clipped (2.1)
+    cs: np.ndarray  # local sound speed, m/s (2.4)
+    kind: np.ndarray  # FLUID, WALL, PADDLE, BODY + k (solver/kinds.py)
+
+
+class Neighbours(NamedTuple):
+    """The Verlet lists of the last sort (build_neighbour_lists)."""
+
+    nbr: np.ndarray  # (n, width) int32, padded rows
+    count: np.ndarray  # neighbours per particle
+    n_moving: np.ndarray  # fluid and body neighbours per particle
+
+
+class CellList(NamedTuple):
+    """The cell list of the last sort (cells.sort_by_cell)."""
+
+    cell_of: np.ndarray
+    cell_start: np.ndarray
+    cell_fluid: np.ndarray
+
+
+class PairRates(NamedTuple):
+    """What the pair sums write: the rates of (3.1)-(3.7) and the boundary sums of (5)."""
+
+    ax: np.ndarray  # m/s2, without gravity
+    ay: np.ndarray
+    drho: np.ndarray  # kg/(m3 s)
+    xsx: np.ndarray  # XSPH drift, m/s
+    xsy: np.ndarray
+    mu_max: np.ndarray  # max_j |mu_ij| (3.4, 7.10), m/s
+    bsum: np.ndarray  # (N_BSUM, n) fluid sums of the boundary particles
+
+
 @njit(cache=True, parallel=True)
-def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_start, cell_fluid, k,
-               ax, ay, drho, xsx, xsy, mu_max, bsum):
+def pair_rates_reference(state, cells, const, rates):
     """Rates of every particle at the current state: the plain gather loop, kept as the
     reference that the fast kernel (pair_rates) is tested against.
 
@@ -63,17 +112,36 @@ def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_st
     A boundary particle whose 2h block holds no fluid is skipped (all rates zero).
     mu_max[i] = max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| for the time step (7.10).
     """
+    x = state.x
+    y = state.y
+    vx = state.vx
+    vy = state.vy
+    rho = state.rho
+    mass = state.mass
+    p_over_rho2 = state.p_over_rho2
+    cs = state.cs
+    kind = state.kind
+    cell_of = cells.cell_of
+    cell_start = cells.cell_start
+    cell_fluid = cells.cell_fluid
+    ax = rates.ax
+    ay = rates.ay
+    drho = rates.drho
+    xsx = rates.xsx
+    xsy = rates.xsy
+    mu_max = rates.mu_max
+    bsum = rates.bsum
     n = x.shape[0]
-    ncx = k.ncx
-    ncy = k.ncy
-    span = k.span
+    ncx = const.ncx
+    ncy = const.ncy
+    span = const.span
     for i in prange(n):
         ki = kind[i]
         c = cell_of[i]
         cix = c // ncy
         ciy = c - cix * ncy
         ylo = max(ciy - span, 0)
-        yhi = min(ciy + span, k.ncy - 1)
+        yhi = min(ciy + span, const.ncy - 1)
         xlo = max(cix - span, 0)
         xhi = min(cix + span, ncx - 1)
         moving = ki == FLUID or ki >= BODY
@@ -96,7 +164,7 @@ def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_st
         vxi = vx[i]
         vyi = vy[i]
         rhoi = rho[i]
-        pri = pr[i]
+        p_over_rho2_i = p_over_rho2[i]
         csi = cs[i]
         a_x = 0.0
         a_y = 0.0
@@ -116,54 +184,49 @@ def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_st
                 dx = xi - x[j]
                 dy = yi - y[j]
                 r2 = dx * dx + dy * dy
-                if r2 >= k.four_h2 or j == i:
+                if r2 >= const.four_h2 or j == i:
                     continue
                 kj = kind[j]
-                q = np.sqrt(r2) * k.inv_h
-                t = 1.0 - 0.5 * q
-                fw = k.fc * t * t * t  # (1/r) dW/dr  (1.4)
+                q = np.sqrt(r2) * const.inv_h
+                t = kernel_shape(q)
+                fw = wendland_gradient(t, const.fc)
                 dvx = vxi - vx[j]
                 dvy = vyi - vy[j]
                 vdotr = dvx * dx + dvy * dy
                 mj = mass[j]
                 if moving:
                     if not boundary:
-                        d_rho += mj * fw * vdotr
-                    if k.ddt > 0.0 and kj == FLUID and ki == FLUID:
-                        # delta-SPH with the hydrostatic part removed (Fourtakas et al. 2019)
-                        rhoj = rho[j]
-                        drt = rhoj - rhoi - k.hydro_c * dy
-                        d_rho -= k.ddt_c * drt * fw * r2 / (r2 + k.eta2) * mj / rhoj
-                    pij = pri + pr[j]
-                    mu = k.h * vdotr / (r2 + k.eta2)
-                    if vdotr < 0.0:
-                        pij -= k.alpha * (csi + cs[j]) * mu / (rhoi + rho[j])  # (3.3), means (3.5)
+                        d_rho += continuity(mj, fw, vdotr)
+                    if const.ddt > 0.0 and kj == FLUID and ki == FLUID:
+                        d_rho += const.ddt_c * density_diffusion(rhoi, rho[j], dy, fw, r2, const.eta2, mj, const.hydro_c)
+                    mu = viscosity_mu(const.h, vdotr, r2, const.eta2)
                     if abs(mu) > mum:
                         mum = abs(mu)
-                    coef = mj * pij * fw
+                    visc = monaghan_viscosity(const.alpha, csi, cs[j], mu, rhoi, rho[j])
+                    coef = momentum_coefficient(mj, p_over_rho2_i, p_over_rho2[j], visc, fw)
                     a_x -= coef * dx
                     a_y -= coef * dy
-                    if k.xsph > 0.0 and kj == FLUID and ki == FLUID:
-                        wv = k.ad * t * t * t * t * (2.0 * q + 1.0) * 2.0 * mj / (rhoi + rho[j])
+                    if const.xsph > 0.0 and kj == FLUID and ki == FLUID:
+                        wv = xsph_weight(wendland(t, q, const.ad), mj, rhoi, rho[j])
                         s_x -= wv * dvx
                         s_y -= wv * dvy
                 if boundary and (kj == FLUID or kj >= BODY):
-                    d_rho += mj * fw * vdotr
+                    d_rho += continuity(mj, fw, vdotr)
                     if kj == FLUID:
                         rhoj = rho[j]
-                        wij = k.ad * t * t * t * t * (2.0 * q + 1.0)
-                        vw = wij * mj / rhoj
+                        wij = wendland(t, q, const.ad)
+                        vw = shepard_volume_weight(wij, mj, rhoj)
                         b_n += 1.0
                         b_rho += rhoj
                         b_y += y[j]
                         b_vw += vw
                         b_mw += wij * mj
-                        b_pw += (pr[j] * rhoj * rhoj + rhoj * (k.gx * dx + k.gy * dy)) * vw
+                        b_pw += boundary_pressure(p_over_rho2[j], rhoj, const.gx, const.gy, dx, dy) * vw
         ax[i] = a_x
         ay[i] = a_y
         drho[i] = d_rho
-        xsx[i] = k.xsph * s_x
-        xsy[i] = k.xsph * s_y
+        xsx[i] = const.xsph * s_x
+        xsy[i] = const.xsph * s_y
         mu_max[i] = mum
         bsum[B_COUNT, i] = b_n
         bsum[B_RHO, i] = b_rho
@@ -174,12 +237,12 @@ def pair_rates_reference(x, y, vx, vy, rho, mass, pr, cs, kind, cell_of, cell_st
 
 
 @njit(cache=True, parallel=True)
-def count_pairs(x, y, cell_of, cell_start, k, out):
+def count_pairs(x, y, cell_of, cell_start, const, out):
     """Directed neighbour pairs within 2h per particle (for benchmarks)."""
     n = x.shape[0]
-    ncx = k.ncx
-    ncy = k.ncy
-    span = k.span
+    ncx = const.ncx
+    ncy = const.ncy
+    span = const.span
     for i in prange(n):
         c = cell_of[i]
         cix = c // ncy
@@ -191,7 +254,7 @@ def count_pairs(x, y, cell_of, cell_start, k, out):
                            cell_start[col + min(ciy + span, ncy - 1) + 1]):
                 dx = x[i] - x[j]
                 dy = y[i] - y[j]
-                if dx * dx + dy * dy < k.four_h2 and j != i:
+                if dx * dx + dy * dy < const.four_h2 and j != i:
                     cnt += 1
         out[i] = cnt
 
@@ -226,7 +289,7 @@ def step_limits(ax, ay, vx, vy, cs, mu_max, kind, gx, gy):
 # number of float64 lanes in the pair loop's vectors: LLVM vectorises it 4 wide (AVX2, and
 # its default 256-bit vectors on AVX-512), so no list ends in a scalar remainder.  8 (the
 # float32 prototype's width) computed up to 7 zero pairs more per particle: 4 gives the same
-# rates bitwise and a step 0.91-0.96 of the time (README, Speed).
+# rates bitwise and a step 0.91-0.96 of the time (docs/performance.md).
 LIST_PAD = 4
 FASTMATH = {"nnan", "ninf", "nsz", "arcp", "contract", "reassoc"}
 # The list kernels read j = nbr[i, jj] & INDEX_MASK: the mask tells LLVM that j is not
@@ -242,7 +305,7 @@ def padded_length(cnt):
 
 
 @njit(cache=True, parallel=True)
-def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count, n_moving,
+def build_neighbour_lists(x, y, kind, cell_of, cell_start, const, reach2, nbr, count, n_moving,
                           near_boundary):
     """Neighbour lists within the reach 2h + skin (Verlet lists), rebuilt at every sort.
 
@@ -261,9 +324,9 @@ def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count
     is shorter than the row: returns the longest list, and if that is not below
     nbr.shape[1] the caller enlarges nbr and calls again."""
     n = x.shape[0]
-    ncx = k.ncx
-    ncy = k.ncy
-    span = k.span
+    ncx = const.ncx
+    ncy = const.ncy
+    span = const.span
     last = nbr.shape[1] - 1
     longest = 0
     for i in prange(n):
@@ -301,7 +364,7 @@ def build_neighbour_lists(x, y, kind, cell_of, cell_start, k, reach2, nbr, count
 
 
 @njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
-def _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, nb, k):
+def _moving_sums(i, x, y, vx, vy, rho, mass, p_over_rho2, cs, nbr, nb, const):
     """Continuity, momentum and a bound on |mu|max of a fluid or body particle over its
     padded neighbour list, branch-free so that it vectorises (3.1-3.5).
 
@@ -313,7 +376,7 @@ def _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, nb, k):
     vxi = vx[i]
     vyi = vy[i]
     rhoi = rho[i]
-    pri = pr[i]
+    p_over_rho2_i = p_over_rho2[i]
     csi = cs[i]
     d_rho = 0.0
     a_x = 0.0
@@ -324,20 +387,20 @@ def _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, nb, k):
         dx = xi - x[j]
         dy = yi - y[j]
         r2 = dx * dx + dy * dy
-        q = np.sqrt(r2) * k.inv_h
-        t = max(1.0 - 0.5 * q, 0.0)
-        fw = k.fc * t * t * t
+        q = np.sqrt(r2) * const.inv_h
+        t = max(kernel_shape(q), 0.0)
+        fw = wendland_gradient(t, const.fc)
         dvx = vxi - vx[j]
         dvy = vyi - vy[j]
         vdotr = dvx * dx + dvy * dy
         mj = mass[j]
-        d_rho += mj * fw * vdotr
-        mu = k.h * vdotr / (r2 + k.eta2)
-        visc = k.alpha * (csi + cs[j]) * min(mu, 0.0) / (rhoi + rho[j])
-        coef = mj * (pri + pr[j] - visc) * fw
+        d_rho += continuity(mj, fw, vdotr)
+        mu = viscosity_mu(const.h, vdotr, r2, const.eta2)
+        visc = monaghan_viscosity(const.alpha, csi, cs[j], mu, rhoi, rho[j])
+        coef = momentum_coefficient(mj, p_over_rho2_i, p_over_rho2[j], visc, fw)
         a_x -= coef * dx
         a_y -= coef * dy
-        inside = 1.0 if r2 < k.four_h2 else 0.0
+        inside = 1.0 if r2 < const.four_h2 else 0.0
         m2 = mu * mu * inside
         m4 = m2 * m2
         mum += m4 * m4
@@ -345,7 +408,7 @@ def _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr, nb, k):
 
 
 @njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
-def _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, k):
+def _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, const):
     """XSPH drift (3.6) and delta-SPH density diffusion over the fluid neighbours."""
     xi = x[i]
     yi = y[i]
@@ -360,22 +423,21 @@ def _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, k):
         dx = xi - x[j]
         dy = yi - y[j]
         r2 = dx * dx + dy * dy
-        q = np.sqrt(r2) * k.inv_h
-        t = max(1.0 - 0.5 * q, 0.0)
+        q = np.sqrt(r2) * const.inv_h
+        t = max(kernel_shape(q), 0.0)
         fl = 1.0 if kind[j] == FLUID else 0.0
         mj = mass[j]
         rhoj = rho[j]
-        wv = k.ad * t * t * t * t * (2.0 * q + 1.0) * 2.0 * mj / (rhoi + rhoj) * fl
+        w = wendland(t, q, const.ad)
+        wv = xsph_weight(w, mj, rhoi, rhoj) * fl
         s_x -= wv * (vxi - vx[j])
         s_y -= wv * (vyi - vy[j])
-        fw = k.fc * t * t * t
-        dd -= (rhoj - rhoi - k.hydro_c * dy) * fw * r2 / (r2 + k.eta2) * mj / rhoj * fl
-    return k.xsph * s_x, k.xsph * s_y, k.ddt_c * dd
+        dd += density_diffusion(rhoi, rhoj, dy, wendland_gradient(t, const.fc), r2, const.eta2, mj, const.hydro_c) * fl
+    return const.xsph * s_x, const.xsph * s_y, const.ddt_c * dd
 
 
 @njit(cache=True)
-def pair_rates(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, n_moving, k,
-               ax, ay, drho, xsx, xsy, mu_max, bsum):
+def pair_rates(state, neighbours, const, rates):
     """The rates of pair_rates_reference (same equations, same outputs) over neighbour
     lists, in passes: the fluid and body particles' sums (_moving_pass), the fluid's XSPH
     and delta-SPH sums where the scene has them (_fluid_extras_pass), then the boundary
@@ -385,28 +447,44 @@ def pair_rates(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, n_moving, k,
     m_a times which is their load (6.1), so they are in both passes.  xsx, xsy are
     written only with XSPH or delta-SPH on (zero otherwise, as allocated).
 
-    Before session 17 one loop held every branch (fluid, body, boundary, extras), and the
-    branches cost the vectorised loop: inside the time loop at dx = 0.01 on the AMD host a
-    step now takes 0.88 (case 2), 0.93 (case 1, delta-SPH), 0.92 (still water) and 0.88
-    (dam break) of that kernel's (README, Speed)."""
-    _moving_pass(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, k, ax, ay, drho, mu_max, bsum)
-    if k.xsph > 0.0 or k.ddt > 0.0:
-        _fluid_extras_pass(x, y, vx, vy, rho, mass, kind, nbr, count, k, drho, xsx, xsy)
-    _boundary_pass(x, y, vx, vy, rho, mass, pr, kind, nbr, count, n_moving, k, drho, bsum)
+    One loop holding every branch (fluid, body, boundary, extras) cost the vectorised
+    loop its speed: inside the time loop at dx = 0.01 on the AMD host a step in passes
+    takes 0.88 (case 2), 0.93 (case 1, delta-SPH), 0.92 (still water) and 0.88 (dam break)
+    of that kernel's (docs/performance.md)."""
+    _moving_pass(state, neighbours, const, rates)
+    if const.xsph > 0.0 or const.ddt > 0.0:
+        _fluid_extras_pass(state, neighbours, const, rates)
+    _boundary_pass(state, neighbours, const, rates)
 
 
 @njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
-def _moving_pass(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, k, ax, ay, drho, mu_max, bsum):
+def _moving_pass(state, neighbours, const, rates):
     """Fluid and body particles: one branch-free, vectorised loop each over the padded
     list (3.1-3.5); zero rates for the wall and paddle particles, zero bsum for the fluid."""
+    x = state.x
+    y = state.y
+    vx = state.vx
+    vy = state.vy
+    rho = state.rho
+    mass = state.mass
+    p_over_rho2 = state.p_over_rho2
+    cs = state.cs
+    kind = state.kind
+    nbr = neighbours.nbr
+    count = neighbours.count
+    ax = rates.ax
+    ay = rates.ay
+    drho = rates.drho
+    mu_max = rates.mu_max
+    bsum = rates.bsum
     for i in prange(x.shape[0]):
         ki = kind[i]
         a_x = 0.0
         a_y = 0.0
         mum = 0.0
         if ki == FLUID or ki >= BODY:
-            d_rho, a_x, a_y, mum = _moving_sums(i, x, y, vx, vy, rho, mass, pr, cs, nbr,
-                                                padded_length(count[i]), k)
+            d_rho, a_x, a_y, mum = _moving_sums(i, x, y, vx, vy, rho, mass, p_over_rho2, cs, nbr,
+                                                padded_length(count[i]), const)
             if ki == FLUID:
                 drho[i] = d_rho
                 for r in range(N_BSUM):
@@ -417,31 +495,56 @@ def _moving_pass(x, y, vx, vy, rho, mass, pr, cs, kind, nbr, count, k, ax, ay, d
 
 
 @njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
-def _fluid_extras_pass(x, y, vx, vy, rho, mass, kind, nbr, count, k, drho, xsx, xsy):
-    """Where XSPH or delta-SPH is on: the fluid's XSPH drift (3.6) and density diffusion,
+def _fluid_extras_pass(state, neighbours, const, rates):
+    """Where XSPH or delta-SPH is on: the fluid's XSPH drift (3.6) and density diffusion (3.7),
     added to the continuity rate of _moving_pass (zero drift for the other kinds)."""
+    x = state.x
+    y = state.y
+    vx = state.vx
+    vy = state.vy
+    rho = state.rho
+    mass = state.mass
+    kind = state.kind
+    nbr = neighbours.nbr
+    count = neighbours.count
+    drho = rates.drho
+    xsx = rates.xsx
+    xsy = rates.xsy
     for i in prange(x.shape[0]):
         s_x = 0.0
         s_y = 0.0
         if kind[i] == FLUID:
-            s_x, s_y, dd = _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, padded_length(count[i]), k)
+            s_x, s_y, dd = _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, padded_length(count[i]), const)
             drho[i] += dd
         xsx[i] = s_x
         xsy[i] = s_y
 
 
 @njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
-def _boundary_pass(x, y, vx, vy, rho, mass, pr, kind, nbr, count, n_moving, k, drho, bsum):
+def _boundary_pass(state, neighbours, const, rates):
     """Wall, paddle and body particles: continuity and the fluid sums of the density
     correction (_boundary_sums)."""
+    x = state.x
+    y = state.y
+    vx = state.vx
+    vy = state.vy
+    rho = state.rho
+    mass = state.mass
+    p_over_rho2 = state.p_over_rho2
+    kind = state.kind
+    nbr = neighbours.nbr
+    count = neighbours.count
+    n_moving = neighbours.n_moving
+    drho = rates.drho
+    bsum = rates.bsum
     for i in prange(x.shape[0]):
         if kind[i] != FLUID:
-            _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, count[i], n_moving[i], k,
+            _boundary_sums(i, x, y, vx, vy, rho, mass, p_over_rho2, kind, nbr, count[i], n_moving[i], const,
                            drho, bsum)
 
 
 @njit(cache=True, inline="always")
-def _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, cnt, n_mov, k, drho, bsum):
+def _boundary_sums(i, x, y, vx, vy, rho, mass, p_over_rho2, kind, nbr, cnt, n_mov, const, drho, bsum):
     """A boundary particle: continuity from fluid and body neighbours, and the sums over
     fluid neighbours that the density correction uses (method.md 4, 5)."""
     d_rho = 0.0
@@ -462,23 +565,22 @@ def _boundary_sums(i, x, y, vx, vy, rho, mass, pr, kind, nbr, cnt, n_mov, k, drh
             dx = xi - x[j]
             dy = yi - y[j]
             r2 = dx * dx + dy * dy
-            if r2 >= k.four_h2:
+            if r2 >= const.four_h2:
                 continue
-            q = np.sqrt(r2) * k.inv_h
-            t = 1.0 - 0.5 * q
-            fw = k.fc * t * t * t
+            q = np.sqrt(r2) * const.inv_h
+            t = kernel_shape(q)
             mj = mass[j]
-            d_rho += mj * fw * ((vx[i] - vx[j]) * dx + (vy[i] - vy[j]) * dy)
+            d_rho += continuity(mj, wendland_gradient(t, const.fc), (vx[i] - vx[j]) * dx + (vy[i] - vy[j]) * dy)
             if kj == FLUID:
                 rhoj = rho[j]
-                wij = k.ad * t * t * t * t * (2.0 * q + 1.0)
-                vw = wij * mj / rhoj
+                wij = wendland(t, q, const.ad)
+                vw = shepard_volume_weight(wij, mj, rhoj)
                 b_n += 1.0
                 b_rho += rhoj
                 b_y += y[j]
                 b_vw += vw
                 b_mw += wij * mj
-                b_pw += (pr[j] * rhoj * rhoj + rhoj * (k.gx * dx + k.gy * dy)) * vw
+                b_pw += boundary_pressure(p_over_rho2[j], rhoj, const.gx, const.gy, dx, dy) * vw
     drho[i] = d_rho
     bsum[B_COUNT, i] = b_n
     bsum[B_RHO, i] = b_rho

@@ -1,0 +1,120 @@
+"""Each pair term of the solver (solver/kernels/terms.py) against a hand calculation for two
+particles, and the physical facts a pair term must keep: equal and opposite forces, no
+dissipation between receding particles, no diffusion of a hydrostatic density profile.
+
+The two particles: i at (0.03, 0.02), j at (0.02, 0.035) (m), h = 0.015 m, water-like
+masses and densities; every expected value is written out from docs/method.md 1-5 with
+plain floats, not with the functions under test.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from sphtank.solver.kernels import terms
+from sphtank.solver.kernels.wendland import constants
+
+H = 0.015
+AD, FC = constants(H)
+XI, YI, XJ, YJ = 0.03, 0.02, 0.02, 0.035
+DX, DY = XI - XJ, YI - YJ
+R2 = DX * DX + DY * DY
+Q = math.sqrt(R2) / H
+ETA2 = 0.01 * H * H
+
+
+def hand_w(q):
+    return 7.0 / (4.0 * math.pi * H * H) * (1 - q / 2) ** 4 * (2 * q + 1)
+
+
+def hand_f(q):
+    """(1/r) dW/dr from differentiating (1.1) by hand: dW/dr = -5 alpha_D q (1 - q/2)^3 / h."""
+    return -5.0 * 7.0 / (4.0 * math.pi * H * H) * q * (1 - q / 2) ** 3 / H / (q * H)
+
+
+def test_the_pair_lies_inside_the_support():
+    assert 1.0 < Q < 2.0
+
+
+def test_kernel_and_its_gradient_by_hand():
+    t = terms.kernel_shape(Q)
+    assert t == pytest.approx(1 - Q / 2, rel=1e-15)
+    assert terms.wendland(t, Q, AD) == pytest.approx(hand_w(Q), rel=1e-13)
+    assert terms.wendland_gradient(t, FC) == pytest.approx(hand_f(Q), rel=1e-13)
+
+
+def test_continuity_of_two_approaching_particles_by_hand():
+    """d rho_i/dt = m_j v_ij . grad_i W_ij (3.1): positive when they approach."""
+    m_j, vxi, vyi, vxj, vyj = 0.0225, -0.1, 0.2, 0.05, -0.1
+    vdotr = (vxi - vxj) * DX + (vyi - vyj) * DY
+    assert vdotr < 0  # approaching
+    f = terms.wendland_gradient(terms.kernel_shape(Q), FC)
+    got = terms.continuity(m_j, f, vdotr)
+    assert got == pytest.approx(m_j * vdotr * hand_f(Q), rel=1e-13)
+    assert got > 0  # the density rises between particles that close in
+
+
+def test_pressure_force_of_a_pair_is_equal_and_opposite_and_repulsive():
+    """m_i dv_i/dt = -m_i m_j (p_i/rho_i^2 + p_j/rho_j^2) F_ij r_ij (3.2), and the same pair
+    seen from j gives minus that: momentum is conserved pair by pair."""
+    m_i, m_j = 0.0225, 0.0200
+    rho_i, rho_j, p_i, p_j = 1001.0, 1003.0, 140.0, 420.0
+    f = terms.wendland_gradient(terms.kernel_shape(Q), FC)
+    a_i = -terms.momentum_coefficient(m_j, p_i / rho_i**2, p_j / rho_j**2, 0.0, f) * np.array([DX, DY])
+    a_j = -terms.momentum_coefficient(m_i, p_j / rho_j**2, p_i / rho_i**2, 0.0, f) * np.array([-DX, -DY])
+    # with viscosity, Pi_ij = Pi_ji: still equal and opposite
+    v_i = -terms.momentum_coefficient(m_j, p_i / rho_i**2, p_j / rho_j**2, -0.3, f) * np.array([DX, DY])
+    v_j = -terms.momentum_coefficient(m_i, p_j / rho_j**2, p_i / rho_i**2, -0.3, f) * np.array([-DX, -DY])
+    np.testing.assert_allclose(m_i * v_i, -m_j * v_j, rtol=1e-13)
+    expected = -m_j * (p_i / rho_i**2 + p_j / rho_j**2) * hand_f(Q) * np.array([DX, DY])
+    np.testing.assert_allclose(a_i, expected, rtol=1e-13)
+    np.testing.assert_allclose(m_i * a_i, -m_j * a_j, rtol=1e-13)
+    assert np.dot(a_i, [DX, DY]) > 0  # positive pressure pushes i away from j
+
+
+def test_artificial_viscosity_by_hand_and_only_between_approaching_particles():
+    """Pi_ij = -alpha cbar mu / rhobar with mu = h v.r/(r^2 + eta^2) (3.3-3.5), zero when receding."""
+    alpha, c_i, c_j, rho_i, rho_j = 0.01, 14.0, 14.2, 1001.0, 1003.0
+    vdotr = -0.003
+    mu = terms.viscosity_mu(H, vdotr, R2, ETA2)
+    assert mu == pytest.approx(H * vdotr / (R2 + 0.01 * H * H), rel=1e-14)
+    pi = -terms.monaghan_viscosity(alpha, c_i, c_j, mu, rho_i, rho_j)
+    assert pi == pytest.approx(-alpha * 0.5 * (c_i + c_j) * mu / (0.5 * (rho_i + rho_j)), rel=1e-13)
+    assert pi > 0  # a positive pressure-like term: it resists the approach
+    receding = terms.viscosity_mu(H, -vdotr, R2, ETA2)
+    assert terms.monaghan_viscosity(alpha, c_i, c_j, receding, rho_i, rho_j) == 0.0
+
+
+def test_xsph_weight_by_hand():
+    """eps sum_j (m_j / rhobar_ij) (v_j - v_i) W_ij (3.6): the weight m_j W / rhobar."""
+    m_j, rho_i, rho_j = 0.0225, 1001.0, 1003.0
+    w = terms.wendland(terms.kernel_shape(Q), Q, AD)
+    got = terms.xsph_weight(w, m_j, rho_i, rho_j)
+    assert got == pytest.approx(m_j / (0.5 * (rho_i + rho_j)) * hand_w(Q), rel=1e-13)
+
+
+def test_density_diffusion_by_hand_and_silent_on_a_hydrostatic_profile():
+    """delta-SPH (3.7): the share is -(rho_j - rho_i - rho0 g (y_i - y_j)/c0^2) F r^2/(r^2+eta^2) m_j/rho_j;
+    a pair whose densities differ exactly by the hydrostatic step diffuses nothing."""
+    rho0, g, c0, m_j = 1000.0, 9.81, 14.0, 0.0225
+    hydro_c = rho0 * g / c0**2
+    f = terms.wendland_gradient(terms.kernel_shape(Q), FC)
+    rho_i, rho_j = 1002.0, 1001.0
+    got = terms.density_diffusion(rho_i, rho_j, DY, f, R2, ETA2, m_j, hydro_c)
+    want = -(rho_j - rho_i - hydro_c * DY) * hand_f(Q) * R2 / (R2 + ETA2) * m_j / rho_j
+    assert got == pytest.approx(want, rel=1e-12)
+    # j is above i (DY < 0): hydrostatic means rho_j = rho_i + hydro_c * DY
+    hydrostatic_j = rho_i + hydro_c * DY
+    assert abs(terms.density_diffusion(rho_i, hydrostatic_j, DY, f, R2, ETA2, m_j, hydro_c)) < 1e-12 * abs(want)
+    # a denser neighbour raises the density: the diffusion flows down the (dynamic) gradient
+    assert terms.density_diffusion(rho_i, rho_i + 1.0, 0.0, f, R2, ETA2, m_j, hydro_c) > 0
+
+
+def test_boundary_pressure_carries_the_neighbours_pressure_along_gravity():
+    """p_j + rho_j g . (r_i - r_j) (5.3): a wall particle 1.5 cm below a fluid particle at
+    p_j reads p_j + rho_j g 0.015."""
+    rho_j, p_j, g = 1001.0, 300.0, -9.81
+    got = terms.boundary_pressure(p_j / rho_j**2, rho_j, 0.0, g, 0.0, -0.015)
+    assert got == pytest.approx(p_j + rho_j * 9.81 * 0.015, rel=1e-13)
+    w = terms.wendland(terms.kernel_shape(Q), Q, AD)
+    assert terms.shepard_volume_weight(w, 0.0225, rho_j) == pytest.approx(hand_w(Q) * 0.0225 / rho_j, rel=1e-13)
