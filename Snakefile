@@ -20,6 +20,7 @@ include: "workflow/rules/validate.smk"
 include: "workflow/rules/case2.smk"
 include: "workflow/rules/study.smk"
 include: "workflow/rules/benchmark.smk"
+include: "workflow/rules/report.smk"
 
 # (every scene this profile will write is validated before any job runs: common.smk)
 
@@ -38,3 +39,4 @@ rule all:
                fig=["fig06_case2_elevations", "fig07_case2_spectra", "fig08_case2_motions",
                     "fig09_case2_tensions"]),
         rules.study.input,
+        f"results/{PROFILE}/REPORT.md",

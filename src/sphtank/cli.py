@@ -12,6 +12,36 @@ from pathlib import Path
 log = logging.getLogger("sphtank")
 
 
+class _Console(logging.StreamHandler):
+    """The terminal's handler of the sphtank log: the plain message on stderr.  While a
+    progress line is live on a TTY (attach it as .progress) the progress records are left
+    out (the line shows them; run.log keeps them) and the line is erased before any other
+    message, which the line's next redraw then follows."""
+
+    def __init__(self, stream, level):
+        super().__init__(stream)
+        self.setLevel(level)
+        self.setFormatter(logging.Formatter("%(message)s"))
+        self.progress = None
+
+    def emit(self, record):
+        live = self.progress is not None and self.progress.tty
+        if live and getattr(record, "progress", False):
+            return
+        if live:
+            self.progress.clear()
+        super().emit(record)
+
+
+def _console() -> _Console | None:
+    """The _Console handler main() put on the sphtank log (None when run otherwise)."""
+    return next((h for h in log.handlers if isinstance(h, _Console)), None)
+
+
+def _say(message: str):
+    print(message, file=sys.stderr)
+
+
 def _set_threads(n):
     import numba
 
@@ -74,13 +104,28 @@ def _out_dir(path) -> Path | None:
 
 
 def _load(args):
+    """The scene of args.case with its --set overrides; a --set run.duration that shortens
+    the case drops the snapshot times past its end (with a warning).  Exit status 2 on an
+    invalid scene."""
     from sphtank.scenes import SceneError, load
 
     try:
-        return load(args.case, _overrides(args.set))
+        return load(args.case, _overrides(args.set), drop_late_snapshots=True)
     except SceneError as exc:
         print(f"sphtank: {exc}", file=sys.stderr)
         raise SystemExit(2) from None
+
+
+def _load_holding_warnings(args):
+    """_load, with the warnings it gives held back instead of printed: (scene, messages)."""
+    import warnings
+
+    from sphtank.scenes import SceneWarning
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SceneWarning)
+        scene = _load(args)
+    return scene, [str(w.message) for w in caught]
 
 
 def _wave_line(wm, depth: float, dx: float) -> str:
@@ -107,27 +152,26 @@ def _machine_memory() -> int:
         return 0
 
 
-def _estimate_or_refuse(scene, force: bool):
-    """Print what a run would need, before anything is allocated; refuse (exit status 2) a
-    case that needs more than half this machine's memory unless force; warn of a run of
-    more than 5 million steps, naming what sets its time step."""
+def _estimate_or_refuse(scene, force: bool, info=_say, warn=_say):
+    """Say (info) what a run would need, before anything is allocated; refuse (exit status
+    2, on stderr) a case that needs more than half this machine's memory unless force; warn
+    of a run of more than 5 million steps, naming what sets its time step."""
     from sphtank.scenes.lattice import estimate
 
     e = estimate(scene)
     mem = _machine_memory()
-    print(f"sphtank: {scene.name}: about {e['particles']} particles, {e['memory_bytes'] / 2**20:.0f} MiB"
-          + (f" of this machine's {mem / 2**30:.1f} GiB" if mem else "")
-          + f", dt about {e['dt']:.3g} s ({e['dt_limit']}), {e['steps']} steps", file=sys.stderr)
+    info(f"sphtank: {scene.name}: about {e['particles']} particles, {e['memory_bytes'] / 2**20:.0f} MiB"
+         + (f" of this machine's {mem / 2**30:.1f} GiB" if mem else "")
+         + f", dt about {e['dt']:.3g} s ({e['dt_limit']}), {e['steps']} steps")
     if mem and e["memory_bytes"] > 0.5 * mem and not force:
         print(f"sphtank: {scene.name} would need {e['memory_bytes'] / 2**30:.1f} GiB, more than half of this "
               f"machine's {mem / 2**30:.1f} GiB (numerics.dx = {scene.numerics.dx}): coarsen numerics.dx, "
               f"shorten the tank, or pass --force", file=sys.stderr)
         raise SystemExit(2)
     if e["steps"] > 5_000_000 or e["dt"] < 0.1 * e["dt_cfl"]:
-        print(f"sphtank: warning: {e['steps']} steps for {scene.run.duration:g} s of simulation; the time step "
-              f"{e['dt']:.3g} s is set by {e['dt_limit']}"
-              + (f", {e['dt_cfl'] / e['dt']:.0f} times below what the fluid needs" if e["dt"] < e["dt_cfl"] else ""),
-              file=sys.stderr)
+        warn(f"sphtank: warning: {e['steps']} steps for {scene.run.duration:g} s of simulation; the time step "
+             f"{e['dt']:.3g} s is set by {e['dt_limit']}"
+             + (f", {e['dt_cfl'] / e['dt']:.0f} times below what the fluid needs" if e["dt"] < e["dt_cfl"] else ""))
 
 
 def cmd_check(args):
@@ -216,10 +260,8 @@ def _clear_run(out: Path):
 
 
 def cmd_run(args):
-    from sphtank.simulation.checkpoint import CheckpointError
-    from sphtank.simulation import InstabilityError, Interrupted, Progress, from_scene
-
-    scene = _load(args)
+    """Run a scene into --out: with run.log (every log line, --quiet or not) and case.yaml."""
+    scene, held = _load_holding_warnings(args) if args.quiet else (_load(args), [])
     out = _out_dir(args.out)
     if out is None:
         return 2
@@ -233,10 +275,24 @@ def cmd_run(args):
     elif args.resume and kind != "interrupted":
         print(f"sphtank: --resume: --out {str(out)!r} holds no interrupted run to resume", file=sys.stderr)
         return 2
-    _estimate_or_refuse(scene, args.force)
     handler = logging.FileHandler(out / "run.log")
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
     log.addHandler(handler)
+    try:
+        for message in held:
+            log.warning(f"sphtank: warning: {message}")
+        _estimate_or_refuse(scene, args.force, info=log.info, warn=log.warning)
+        return _run(scene, out, args)
+    finally:
+        log.removeHandler(handler)
+        handler.close()
+
+
+def _run(scene, out: Path, args) -> int:
+    """The run of cmd_run, its outputs in out; the exit status."""
+    from sphtank.simulation.checkpoint import CheckpointError
+    from sphtank.simulation import InstabilityError, Interrupted, Progress, from_scene
+
     threads = _set_threads(args.threads)
     (out / "case.yaml").write_text(scene.to_yaml())
     log.info(f"case {scene.name} ({scene.hash()}) on {threads} thread(s) -> {out}")
@@ -245,8 +301,12 @@ def cmd_run(args):
     except CheckpointError as exc:
         print(f"sphtank: {exc}", file=sys.stderr)
         return 2
+    progress = Progress(scene.output.progress_every, terminal=not args.quiet)
+    console = _console()
+    if console is not None:
+        console.progress = progress
     try:
-        sim.run(progress=Progress(scene.output.progress_every, terminal=not args.quiet), signals=True)
+        sim.run(progress=progress, signals=True)
     except InstabilityError as exc:
         print(f"sphtank: {exc}", file=sys.stderr)
         print(f"sphtank: results up to t = {exc.time:.4f} s are in {out}", file=sys.stderr)
@@ -255,6 +315,9 @@ def cmd_run(args):
         print(f"sphtank: interrupted ({exc}); partial outputs in {out}; the same command resumes it",
               file=sys.stderr)
         return 130 if str(exc).startswith("SIGINT") else 143
+    finally:
+        if console is not None:
+            console.progress = None
     log.info(f"done: {sim.model.steps} steps in {sim.wall_time:.1f} s")
     return 0
 
@@ -336,10 +399,51 @@ def cmd_bench(args):
     return 0
 
 
+EXAMPLES = {
+    None: """examples:
+  sphtank check config/cases/peng2013.yaml
+  sphtank run config/cases/peng2013.yaml --out runs/case2 --threads 2
+  sphtank inspect runs/case2/run.nc
+each command's --help lists its options and examples""",
+    "run": """examples:
+  sphtank run config/cases/peng2013.yaml --out runs/case2 --threads 2
+  sphtank run config/cases/dam_break.yaml --out runs/db --set numerics.dx=0.01
+  sphtank run config/cases/dam_break.yaml --out runs/db_short --set run.duration=0.5 --quiet
+the same command resumes an interrupted run; --force starts it again""",
+    "check": """examples:
+  sphtank check config/cases/peng2013.yaml
+  sphtank check config/cases/dam_break.yaml --set numerics.dx=0.01 --threads 2""",
+    "calibrate": """examples:
+  sphtank calibrate config/cases/wave_tank.yaml --at 2.95 --set run.duration=14 --out runs/cal""",
+    "inspect": """examples:
+  sphtank inspect runs/case2/run.nc
+  sphtank inspect runs/db/fields.nc""",
+    "bench": """examples:
+  sphtank bench
+  sphtank bench --quick --steps 50 --out runs/bench/engine.json
+  sphtank bench --features""",
+}
+
+
 def main(argv=None):
-    logging.basicConfig(level=logging.INFO, format="%(message)s", stream=sys.stderr)
-    parser = argparse.ArgumentParser(prog="sphtank", description=__doc__)
+    """The command line; returns the exit status.  The sphtank log goes to stderr (errors
+    only with run --quiet) while the command runs."""
+    args = _parser().parse_args(argv)
+    return _with_console_log(args.func, args, quiet=getattr(args, "quiet", False))
+
+
+def _parser() -> argparse.ArgumentParser:
+    """The parser of the command line: its subcommands, their options and examples."""
+    from sphtank import __version__
+
+    parser = argparse.ArgumentParser(prog="sphtank", description=__doc__, epilog=EXAMPLES[None],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
+
+    def add(name, help):
+        return sub.add_parser(name, help=help, description=help, epilog=EXAMPLES[name],
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
 
     def scene_args(p):
         p.add_argument("case", help="scene YAML file")
@@ -347,10 +451,11 @@ def main(argv=None):
                        help="override a scene value, e.g. --set numerics.dx=0.02 (repeatable)")
         p.add_argument("--threads", type=_positive(int), default=None, help="numba threads (default: all)")
 
-    p = sub.add_parser("run", help="run a scene: run.nc (time series) and fields.nc (snapshots)")
+    p = add("run", "run a scene: run.nc (time series) and fields.nc (snapshots)")
     scene_args(p)
     p.add_argument("--out", required=True, help="output directory")
-    p.add_argument("--quiet", action="store_true", help="no progress line on the terminal (the log keeps its lines)")
+    p.add_argument("--quiet", action="store_true",
+                   help="print nothing but errors (run.log keeps every line)")
     p.add_argument("--resume", action="store_true",
                    help="continue the interrupted run in --out from its checkpoint (also the default when one is there)")
     p.add_argument("--force", action="store_true",
@@ -358,12 +463,12 @@ def main(argv=None):
                         "larger than half this machine's memory")
     p.set_defaults(func=cmd_run)
 
-    p = sub.add_parser("check", help="validate a scene; print particle counts, h, c0, dt, wall time")
+    p = add("check", "validate a scene; print particle counts, h, c0, dt, wall time")
     scene_args(p)
     p.add_argument("--force", action="store_true", help="check a case larger than half this machine's memory")
     p.set_defaults(func=cmd_check)
 
-    p = sub.add_parser("calibrate", help="tune the paddle stroke in the empty tank -> calibration.json")
+    p = add("calibrate", "tune the paddle stroke in the empty tank -> calibration.json")
     scene_args(p)
     p.add_argument("--at", type=float, required=True, help="x of the structure, m, where H must match")
     p.add_argument("--out", required=True, help="output directory (calibration.json, one run.nc per run)")
@@ -371,11 +476,11 @@ def main(argv=None):
     p.add_argument("--max-runs", type=_positive(int), default=4)
     p.set_defaults(func=cmd_calibrate)
 
-    p = sub.add_parser("inspect", help="summarise a run.nc or fields.nc")
+    p = add("inspect", "summarise a run.nc or fields.nc")
     p.add_argument("file")
     p.set_defaults(func=cmd_inspect)
 
-    p = sub.add_parser("bench", help="engine benchmark -> results/benchmark/engine.json")
+    p = add("bench", "engine benchmark -> results/benchmark/engine.json")
     p.add_argument("--steps", type=_positive(int), default=200, help="timed steps per configuration")
     p.add_argument("--repeats", type=_positive(int), default=3,
                    help="timings of each configuration: the engine rows give their median and range "
@@ -389,9 +494,23 @@ def main(argv=None):
     p.add_argument("--results", default="results",
                    help="the workflow's results, whose committed runs' times the report quotes (default: results)")
     p.set_defaults(func=cmd_bench)
+    return parser
 
-    args = parser.parse_args(argv)
-    return args.func(args)
+
+def _with_console_log(func, args, quiet: bool):
+    """func(args) with the sphtank log on stderr (INFO and up; ERROR and up when quiet),
+    the log's own level, handlers and propagation as they were afterwards."""
+    console = _Console(sys.stderr, logging.ERROR if quiet else logging.INFO)
+    level, propagate = log.level, log.propagate
+    log.addHandler(console)
+    log.setLevel(logging.INFO)
+    log.propagate = False  # the console is the terminal's one copy of each message
+    try:
+        return func(args)
+    finally:
+        log.removeHandler(console)
+        log.setLevel(level)
+        log.propagate = propagate
 
 
 if __name__ == "__main__":

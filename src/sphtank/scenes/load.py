@@ -269,6 +269,14 @@ def _path(error_path, root: str = "<scene>") -> str:
     return ".".join(parts) or root
 
 
+def _did_you_mean(key, allowed) -> str:
+    """' (did you mean 'x'?)' naming the valid key closest to an unknown one, or ''."""
+    import difflib
+
+    close = difflib.get_close_matches(str(key), allowed, n=1)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
 def _describe(error, root: str = "<scene>") -> str:
     """One line per schema violation: key = value: what would be valid."""
     key = _path(error.absolute_path, root)
@@ -277,7 +285,8 @@ def _describe(error, root: str = "<scene>") -> str:
     if v == "additionalProperties":
         allowed = sorted(s.get("properties", {}))
         extra = sorted(set(error.instance) - set(allowed))
-        return f"{key}: unknown key(s) {', '.join(map(repr, extra))}; valid keys: {', '.join(allowed)}"
+        named = ", ".join(repr(k) + _did_you_mean(k, allowed) for k in extra)
+        return f"{key}: unknown key(s) {named}; valid keys: {', '.join(allowed)}"
     if v == "required":
         return f"{key}: missing required key; {error.message}"
     if v in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
@@ -843,8 +852,11 @@ def _body(b: dict) -> Body:
     return Body(**b)
 
 
-def load(path: str | Path, overrides: dict | None = None) -> Scene:
-    """Read a scene YAML file, apply nested overrides (e.g. {"numerics": {"dx": 0.02}}), validate."""
+def load(path: str | Path, overrides: dict | None = None, drop_late_snapshots: bool = False) -> Scene:
+    """Read a scene YAML file, apply nested overrides (e.g. {"numerics": {"dx": 0.02}}), validate.
+    With drop_late_snapshots (the command line's --set), overrides that shorten run.duration
+    drop the file's output.snapshot_times past the new end, with one SceneWarning naming
+    them; otherwise such times are refused like any other."""
     path = Path(path)
     if not path.exists():
         raise SceneError(f"scene file {str(path)!r} does not exist")
@@ -859,12 +871,39 @@ def load(path: str | Path, overrides: dict | None = None) -> Scene:
         raise SceneError(f"scene file {str(path)!r} is not valid YAML: {exc}") from None
     if overrides:
         doc = merge(doc, overrides)
+        if drop_late_snapshots:
+            _drop_late_snapshots(doc, overrides)
     wm = doc.get("wavemaker") if isinstance(doc, dict) else None
     if isinstance(wm, dict) and isinstance(wm.get("motion_file"), str):
         mf = Path(wm["motion_file"])
         if not mf.is_absolute():
             wm["motion_file"] = str((path.parent / mf).resolve())
     return from_dict(doc)
+
+
+def _is_number(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _drop_late_snapshots(doc: Any, overrides: dict) -> None:
+    """Remove from doc the output.snapshot_times after run.duration when the overrides set
+    run.duration but not output.snapshot_times; one SceneWarning names the times dropped.
+    Anything malformed is left to validate, which names it."""
+    import warnings
+
+    run, out = overrides.get("run"), overrides.get("output")
+    if not isinstance(run, dict) or "duration" not in run or (isinstance(out, dict) and "snapshot_times" in out):
+        return
+    duration = doc.get("run", {}).get("duration") if isinstance(doc.get("run"), dict) else None
+    times = doc.get("output", {}).get("snapshot_times") if isinstance(doc.get("output"), dict) else None
+    if not _is_number(duration) or not isinstance(times, list):
+        return
+    late = [t for t in times if _is_number(t) and t > duration]
+    if not late:
+        return
+    doc["output"]["snapshot_times"] = [t for t in times if not (_is_number(t) and t > duration)]
+    warnings.warn(f"output.snapshot_times {', '.join(f'{t!r}' for t in late)} s: after the end of the run "
+                  f"(run.duration = {duration!r} s, overridden); dropped", SceneWarning, stacklevel=3)
 
 
 def merge(base: dict, over: dict) -> dict:

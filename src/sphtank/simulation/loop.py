@@ -79,7 +79,14 @@ class InstabilityError(RuntimeError):
 
 
 class Progress:
-    """Progress on a terminal (simulated time, steps/s, ETA) and a log line every few percent."""
+    """Progress of a run.  On a terminal (a TTY stream) one line of simulated time, steps/s
+    and ETA, redrawn in place with '\\r' at most every half second and cut to the terminal's
+    width (80 columns when it does not say); and a log line every few percent, marked
+    `progress` (extra), so that a handler writing to the same terminal can leave it out
+    (the command line's does).  Call clear() before other output takes the terminal's line."""
+
+    COLUMNS = 80  # the terminal's width when the stream does not tell it
+    REDRAW_S = 0.5  # wall time between redraws of the terminal line, s
 
     def __init__(self, every_percent: float = 5.0, stream=None, terminal=True):
         self.every = every_percent
@@ -87,6 +94,8 @@ class Progress:
         self.tty = terminal and hasattr(self.stream, "isatty") and self.stream.isatty()
         self.next_percent = every_percent
         self._last_tty = 0.0
+        self._shown = 0  # characters of the line now drawn on the terminal
+        self._logged_step = None  # the step of the last log line
 
     def __call__(self, sim, force=False):
         m = sim.model
@@ -99,18 +108,64 @@ class Progress:
             if sim.stop_time > sim.run_start_time else 1.0
         rate = steps / wall if wall > 0 else 0.0
         eta = wall * (1 - done) / done if done > 0 else math.inf
-        line = (f"{sim.model.scene.name}: t = {m.time:.3f} / {sim.stop_time:.3f} s ({100 * frac:.0f} %), "
-                f"step {m.steps}, dt = {m.stable_dt:.2e} s, {rate:.0f} steps/s, ETA {eta:.0f} s")
-        if self.tty and (wall - self._last_tty > 0.5 or force):
-            self.stream.write("\r" + line + " " * 4)
-            self.stream.flush()
+        if self.tty and (wall - self._last_tty > self.REDRAW_S or force):
+            self._draw(self._terminal_line(sim, frac, rate, eta))
             self._last_tty = wall
-        if 100 * frac >= self.next_percent - 1e-9 or force:
-            log.info(line)
+            if force:
+                self._shown = 0  # the last line stays: the run ends it with a newline
+        if (100 * frac >= self.next_percent - 1e-9 or force) and m.steps != self._logged_step:
+            self._logged_step = m.steps  # the last call (force) repeats no line of the same step
+            line = (f"{sim.model.scene.name}: t = {m.time:.3f} / {sim.stop_time:.3f} s ({100 * frac:.0f} %), "
+                    f"step {m.steps}, dt = {m.stable_dt:.2e} s, {rate:.0f} steps/s, ETA {eta:.0f} s")
+            log.info(line, extra={"progress": True})
             while self.next_percent <= 100 * frac + 1e-9:
                 self.next_percent += self.every
             return True
         return False
+
+    def _terminal_line(self, sim, frac, rate, eta) -> str:
+        """The short line for the terminal; a long case name loses its middle to make it fit."""
+        m = sim.model
+        rest = (f": t {m.time:.3f}/{sim.stop_time:g} s ({100 * frac:.0f} %), dt {m.stable_dt:.1e} s, "
+                f"{rate:.0f} steps/s, ETA {self.clock(eta)}")
+        room = max(self.columns() - 1 - len(rest), 9)
+        name = sim.model.scene.name
+        if len(name) > room:
+            head = (room - 1) // 2
+            name = name[:head] + "~" + name[len(name) - (room - 1 - head):]
+        return name + rest
+
+    @staticmethod
+    def clock(seconds: float) -> str:
+        """A duration in seconds as h:mm:ss (m:ss under an hour); '?' when not finite."""
+        if not math.isfinite(seconds):
+            return "?"
+        minutes, s = divmod(int(round(seconds)), 60)
+        h, minutes = divmod(minutes, 60)
+        return f"{h}:{minutes:02d}:{s:02d}" if h else f"{minutes}:{s:02d}"
+
+    def columns(self) -> int:
+        """The terminal's width in columns (COLUMNS when the stream does not tell it)."""
+        import os
+
+        try:
+            return os.get_terminal_size(self.stream.fileno()).columns or self.COLUMNS
+        except (AttributeError, ValueError, OSError):
+            return self.COLUMNS
+
+    def _draw(self, text: str):
+        """Redraw the terminal line in place, within columns() - 1 characters."""
+        text = text[:self.columns() - 1]
+        self.stream.write("\r" + text.ljust(self._shown))
+        self.stream.flush()
+        self._shown = len(text)
+
+    def clear(self):
+        """Erase the terminal line, if one is drawn (before other output takes the line)."""
+        if self._shown:
+            self.stream.write("\r" + " " * self._shown + "\r")
+            self.stream.flush()
+            self._shown = 0
 
 
 # ----------------------------------------------------------------------------- simulation

@@ -1,0 +1,39 @@
+# REPORT.md of a profile (sphtank.reproduction.report): the paper's tables beside ours, the
+# conclusions' verdicts, the validation errors, every run's time against the paper's and the
+# evidence where we disagree, from the profile's outputs alone.  It also reads, where present,
+# the Snakemake benchmark files (benchmarks/**/*.tsv), the run logs (whether a run resumed
+# from a checkpoint) and the spread's reruns: the run jobs behind the run.nc and spread-table
+# inputs write them, and none is a declared output of its own.
+
+
+def report_inputs(w):
+    p = w.profile
+    engine = list(config["engine_cases"])
+    cases = engine + ["fixed_box", "peng2013"] + list(STUDY_CASES)
+    tables = ["fixed_box_pressure", "case2_rmse", *STUDY_TABLES]
+    if "dam_break" in engine:
+        tables.append("dam_break_front")
+    if "still_water" in engine:
+        tables.append("still_water_hydrostatics")
+    if spread_cases(p):
+        tables.append("run_to_run_spread")
+    return {
+        "runs": [f"results/{p}/cases/{c}/run.nc" for c in cases],
+        "cases": [f"results/{p}/cases/{c}/case.yaml" for c in cases],
+        "tables": [f"results/{p}/tables/{t}.{ext}" for t in tables for ext in ("csv", "md")],
+        "studies": [f"results/{p}/studies/{s}.nc" for s in ("immersion", "length", "density")],
+        "conclusions": f"results/{p}/conclusions.md",
+    }
+
+
+rule write_report:
+    input:
+        unpack(report_inputs),
+    output:
+        report="results/{profile}/REPORT.md",
+    params:
+        results_dir=lambda w: f"results/{w.profile}",
+    log:
+        "results/{profile}/logs/write_report.log",
+    script:
+        "../scripts/write_report.py"
