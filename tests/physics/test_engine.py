@@ -97,7 +97,8 @@ def test_outputs_land_exactly_on_their_times(load_case, tmp_path):
 def test_fast_pair_kernel_equals_reference_loop(load_case, extras):
     """The neighbour-list kernel computes the same rates as the plain gather loop
     (to round-off), in a dam break where fluid, walls, a body and free surface all meet."""
-    from sphtank.solver.kernels.rates import CellList, PairRates, pair_rates_reference
+    from sphtank.solver.kernels.rates import CellList, PairRates
+    from sphtank.solver.kernels.reference import pair_rates_reference
 
     xsph, ddt = extras
     scene = scenes.replace(load_case("dam_break"), numerics={"dx": 0.04, "xsph_epsilon": xsph,

@@ -1,5 +1,5 @@
 """The run-to-run spread (sphtank.reproduction.spread) on constructed analyses, and how a
-conclusion's margin is set against it (table_study.Check.settled, conclusions.md)."""
+conclusion's margin is set against it (conclusions.Check.settled, conclusions.md)."""
 import runpy
 import types
 from pathlib import Path
@@ -9,6 +9,7 @@ import pytest
 import xarray as xr
 
 from sphtank.reproduction import spread as sp
+from sphtank.reproduction import conclusions as cs
 from sphtank.reproduction import table_study as ts
 from sphtank.reproduction.table_study import NOT_REPRODUCED, REPRODUCED
 
@@ -71,7 +72,7 @@ def test_spread_frame_holds_each_run_and_skips_what_a_fixed_body_lacks():
 
 def test_a_verdict_is_settled_only_by_margins_beyond_the_spread():
     # reproduced: every part must stand beyond its spread
-    c = ts.floating_immersion_check([-0.02, 0.0, 0.02, 0.05, 0.10, 0.15], [5, 5, 4, 5, 7, 6], [3, 4, 4, 3, 0.3, 2])
+    c = cs.floating_immersion_check([-0.02, 0.0, 0.02, 0.05, 0.10, 0.15], [5, 5, 4, 5, 7, 6], [3, 4, 4, 3, 0.3, 2])
     hr, ht = "argmax Hr at d1 = 0.1 m", "argmin Ht1 at d1 = 0.1 m"
     assert c.quantities == {hr: "Hr_cm", ht: "Ht1_cm"}
     assert c.scales == {hr: 7, ht: 2}  # the larger of each pair compared: Hr 7 against 6, Ht1 0.3 against 2
@@ -80,7 +81,7 @@ def test_a_verdict_is_settled_only_by_margins_beyond_the_spread():
     assert c.settled({hr: 0.10}) is None  # Ht1's spread not measured
     assert c.margin_part == hr
     # not reproduced: one failed part beyond its spread keeps it (all would have to turn)
-    c = ts.density_check([400.0, 550.0, 700.0], [3, 2, 1], [0.049, 0.062, 0.061], [0.105, 0.135, 0.13])
+    c = cs.density_check([400.0, 550.0, 700.0], [3, 2, 1], [0.049, 0.062, 0.061], [0.105, 0.135, 0.13])
     assert c.verdict == NOT_REPRODUCED and c.decisive_parts() == ["sway range increases", "roll range increases"]
     assert c.settled({"sway range increases": 0.05, "roll range increases": 0.03}) is True  # roll 0.037
     assert c.settled({"sway range increases": 0.05, "roll range increases": 0.05}) is False
@@ -92,7 +93,7 @@ def test_conclusions_set_each_margin_against_the_spread_of_its_study(tmp_path):
     runs = {"study_lf0.63_T1.0": {sp.OWN_RUN: analysis(hr=0.070, ht1=0.005),
                                   "cfl0.199": analysis(hr=0.060, ht1=0.0052, cfl=0.199)}}
     spread = sp.spread_frame(runs)
-    summary = ts.conclusions(immersion_study(), length, density_study(), tmp_path / "c.md", spread=spread)
+    summary = cs.conclusions(immersion_study(), length, density_study(), tmp_path / "c.md", spread=spread)
     assert summary.verdict.tolist() == [REPRODUCED] * 4
     # conclusion 3: Hr moved by 1 cm between runs, as much as its gap: not settled
     assert summary.spread_pct[2] == pytest.approx(100 / 7) and summary.one_run_settles[2] == "no"
@@ -105,10 +106,10 @@ def test_conclusions_set_each_margin_against_the_spread_of_its_study(tmp_path):
     # 0.5 cm at lf/L 0.41 moving to 0.7 cm (29 % of itself) against 1.5 cm at 0.50
     runs["study_lf0.63_T1.0"]["cfl0.201"] = analysis(hr=0.070, ht1=0.007, cfl=0.201)
     runs["study_lf0.63_T1.0"]["cfl0.199"] = analysis(hr=0.0695, ht1=0.0052, cfl=0.199)
-    summary = ts.conclusions(immersion_study(), length, density_study(), tmp_path / "c2.md",
+    summary = cs.conclusions(immersion_study(), length, density_study(), tmp_path / "c2.md",
                              spread=sp.spread_frame(runs))
     assert summary.one_run_settles[2] == "yes"  # gaps 1 cm (Hr) and 1 cm (Ht1) beyond ranges 0.05 and 0.2 cm
-    summary = ts.conclusions(immersion_study(), length, density_study(), tmp_path / "c0.md")
+    summary = cs.conclusions(immersion_study(), length, density_study(), tmp_path / "c0.md")
     assert summary.one_run_settles.tolist() == ["not measured"] * 4
     assert "config.yaml spread lists no case" in (tmp_path / "c0.md").read_text()
 

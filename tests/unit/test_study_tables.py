@@ -10,6 +10,7 @@ import pandas as pd
 import pytest
 import xarray as xr
 
+from sphtank.reproduction import conclusions as cs
 from sphtank.reproduction import table_study as ts
 from sphtank.reproduction.table_study import NOT_REPRODUCED, REPRODUCED, UNDECIDED
 
@@ -236,81 +237,81 @@ def test_density_table_carries_motion_ranges_and_both_line_tensions(tmp_path):
 # --- the conclusions' checks -------------------------------------------------------------------
 
 def test_floating_check_reproduced_when_both_extremes_are_at_10cm():
-    c = ts.floating_immersion_check(D1, [5, 5, 4, 5, 7, 6], [3, 4, 4, 3, 0.3, 2])
+    c = cs.floating_immersion_check(D1, [5, 5, 4, 5, 7, 6], [3, 4, 4, 3, 0.3, 2])
     assert c.verdict == REPRODUCED
 
 
 @pytest.mark.parametrize("hr, ht", [([5, 5, 4, 8, 7, 6], [3, 4, 4, 3, 0.3, 2]),
                                     ([5, 5, 4, 5, 7, 6], [3, 4, 4, 0.1, 0.3, 2])])
 def test_floating_check_not_reproduced_when_either_extreme_moves_off_10cm(hr, ht):
-    assert ts.floating_immersion_check(D1, hr, ht).verdict == NOT_REPRODUCED
+    assert cs.floating_immersion_check(D1, hr, ht).verdict == NOT_REPRODUCED
 
 
 def test_fixed_check_reproduced_when_hr_falls_from_2cm_and_ht1_is_smallest_at_0():
-    assert ts.fixed_immersion_check(D1, [6, 4.8, 3.5, 2.4, 1.5, 1.2], [1.5, 0.6, 1.7, 3, 4.3, 6]).verdict == REPRODUCED
+    assert cs.fixed_immersion_check(D1, [6, 4.8, 3.5, 2.4, 1.5, 1.2], [1.5, 0.6, 1.7, 3, 4.3, 6]).verdict == REPRODUCED
 
 
 @pytest.mark.parametrize("hr, ht", [([6, 4.8, 1.5, 2.4, 3.5, 4.2], [1.5, 0.6, 1.7, 3, 4.3, 6]),
                                     ([6, 4.8, 3.5, 2.4, 1.5, 1.2], [0.5, 0.6, 1.7, 3, 4.3, 6])])
 def test_fixed_check_not_reproduced_when_hr_rises_or_ht1_minimum_moves(hr, ht):
-    assert ts.fixed_immersion_check(D1, hr, ht).verdict == NOT_REPRODUCED
+    assert cs.fixed_immersion_check(D1, hr, ht).verdict == NOT_REPRODUCED
 
 
 def test_fixed_check_ignores_the_reflection_below_2cm():
     # Hr may rise between -2 and 2 cm: the conclusion speaks of d1 >= 2 cm only.
-    assert ts.fixed_immersion_check(D1, [1, 2, 3.5, 2.4, 1.5, 1.2], [1.5, 0.6, 1.7, 3, 4.3, 6]).verdict == REPRODUCED
+    assert cs.fixed_immersion_check(D1, [1, 2, 3.5, 2.4, 1.5, 1.2], [1.5, 0.6, 1.7, 3, 4.3, 6]).verdict == REPRODUCED
 
 
 def test_length_check_reproduced_when_ht1_minimum_and_hr_maximum_coincide_near_0_4():
-    assert ts.relative_length_check(RELATIVE_LENGTH, [1, 3, 5, 7, 6, 5.5, 4], [7, 5, 2, 0.5, 1.5, 2.5, 3]).verdict \
+    assert cs.relative_length_check(RELATIVE_LENGTH, [1, 3, 5, 7, 6, 5.5, 4], [7, 5, 2, 0.5, 1.5, 2.5, 3]).verdict \
         == REPRODUCED
     # 0.377 is within 0.05 of 0.4 without being the point closest to it
-    assert ts.relative_length_check(RELATIVE_LENGTH, [1, 3, 7, 6, 6, 5.5, 4], [7, 5, 0.5, 2, 1.5, 2.5, 3]).verdict \
+    assert cs.relative_length_check(RELATIVE_LENGTH, [1, 3, 7, 6, 6, 5.5, 4], [7, 5, 0.5, 2, 1.5, 2.5, 3]).verdict \
         == REPRODUCED
 
 
 @pytest.mark.parametrize("hr, ht", [([1, 3, 5, 6, 7, 5.5, 4], [7, 5, 2, 1.5, 0.5, 2.5, 3]),  # at 0.50
                                     ([1, 3, 5, 6, 7, 5.5, 4], [7, 5, 2, 0.5, 1.5, 2.5, 3])])  # Hr max elsewhere
 def test_length_check_not_reproduced_when_the_minimum_is_far_from_0_4_or_hr_peaks_elsewhere(hr, ht):
-    assert ts.relative_length_check(RELATIVE_LENGTH, hr, ht).verdict == NOT_REPRODUCED
+    assert cs.relative_length_check(RELATIVE_LENGTH, hr, ht).verdict == NOT_REPRODUCED
 
 
 def test_density_check_reproduced_when_ht1_falls_and_motions_grow():
-    assert ts.density_check(DENSITY, [3, 2, 1], [0.02, 0.03, 0.04], [0.05, 0.07, 0.09]).verdict == REPRODUCED
+    assert cs.density_check(DENSITY, [3, 2, 1], [0.02, 0.03, 0.04], [0.05, 0.07, 0.09]).verdict == REPRODUCED
 
 
 @pytest.mark.parametrize("ht, sway, roll", [([3, 2, 2.5], [0.02, 0.03, 0.04], [0.05, 0.07, 0.09]),
                                             ([3, 2, 1], [0.02, 0.05, 0.04], [0.05, 0.07, 0.09]),
                                             ([3, 2, 1], [0.02, 0.03, 0.04], [0.09, 0.07, 0.05])])
 def test_density_check_not_reproduced_when_ht1_rises_or_a_motion_shrinks(ht, sway, roll):
-    assert ts.density_check(DENSITY, ht, sway, roll).verdict == NOT_REPRODUCED
+    assert cs.density_check(DENSITY, ht, sway, roll).verdict == NOT_REPRODUCED
 
 
 def test_a_verdict_states_the_margin_it_turns_on():
     # reproduced: Hr 7 at 10 cm against 6 at 15 cm turns on 1/7; Ht1 0.3 against 2 on 0.85
-    c = ts.floating_immersion_check(D1, [5, 5, 4, 5, 7, 6], [3, 4, 4, 3, 0.3, 2])
+    c = cs.floating_immersion_check(D1, [5, 5, 4, 5, 7, 6], [3, 4, 4, 3, 0.3, 2])
     assert c.margins["argmax Hr at d1 = 0.1 m"] == pytest.approx(1 / 7)
     assert c.margins["argmin Ht1 at d1 = 0.1 m"] == pytest.approx(1.7 / 2)
     assert c.margin == pytest.approx(1 / 7)  # one part turning turns the verdict
     # not reproduced: the sway range falls from 62 to 61 mm (1/62), the roll range from 0.135 to 0.13
-    c = ts.density_check(DENSITY, [3, 2, 1], [0.049, 0.062, 0.061], [0.105, 0.135, 0.13])
+    c = cs.density_check(DENSITY, [3, 2, 1], [0.049, 0.062, 0.061], [0.105, 0.135, 0.13])
     assert c.verdict == NOT_REPRODUCED
     assert c.margins["sway range increases"] == pytest.approx(1 / 62)
     assert c.margins["Ht1 decreases"] == pytest.approx(1 / 3)  # holds: its smallest relative step, 3 -> 2
     assert c.margin == pytest.approx(0.005 / 0.135)  # every failed part has to turn: the larger
     # an argmin off its point: the margin is how far the point's Ht1 is above the minimum
-    c = ts.relative_length_check(RELATIVE_LENGTH, [1, 3, 5, 6, 7, 5.5, 4], [7, 5, 2, 1.5, 0.5, 2.5, 3])
+    c = cs.relative_length_check(RELATIVE_LENGTH, [1, 3, 5, 6, 7, 5.5, 4], [7, 5, 2, 1.5, 0.5, 2.5, 3])
     assert c.margins["argmin Ht1 near lf/L = 0.4"] == pytest.approx(1.0 / 1.5)
-    assert ts.fixed_immersion_check(D1, [6, 4.8, 3.5, 2.4, 1.5, 1.2], [1.5, 0.6, 1.7, 3, 4.3, 6]).margin \
+    assert cs.fixed_immersion_check(D1, [6, 4.8, 3.5, 2.4, 1.5, 1.2], [1.5, 0.6, 1.7, 3, 4.3, 6]).margin \
         == pytest.approx(0.9 / 1.5)  # the trend part has no margin; Ht1 0.6 against 1.5
 
 
 @pytest.mark.parametrize("check, args", [
-    (ts.floating_immersion_check, (D1, [5, 5, 4, 5, np.nan, 6], [3, 4, 4, 3, 0.3, 2])),
-    (ts.fixed_immersion_check, (D1, [6, 4.8, 3.5, 2.4, 1.5, 1.2], [np.nan] * 6)),
-    (ts.relative_length_check, (RELATIVE_LENGTH, [np.nan] * 7, [7, 5, 2, 0.5, 1.5, 2.5, 3])),
-    (ts.density_check, (DENSITY, [3, 2, 1], [np.nan] * 3, [0.05, 0.07, 0.09])),
-    (ts.floating_immersion_check, ([-0.02, 0.0, 0.05], [5, 5, 4], [3, 4, 4])),  # no d1 = 0.10 m
+    (cs.floating_immersion_check, (D1, [5, 5, 4, 5, np.nan, 6], [3, 4, 4, 3, 0.3, 2])),
+    (cs.fixed_immersion_check, (D1, [6, 4.8, 3.5, 2.4, 1.5, 1.2], [np.nan] * 6)),
+    (cs.relative_length_check, (RELATIVE_LENGTH, [np.nan] * 7, [7, 5, 2, 0.5, 1.5, 2.5, 3])),
+    (cs.density_check, (DENSITY, [3, 2, 1], [np.nan] * 3, [0.05, 0.07, 0.09])),
+    (cs.floating_immersion_check, ([-0.02, 0.0, 0.05], [5, 5, 4], [3, 4, 4])),  # no d1 = 0.10 m
 ])
 def test_every_check_cannot_be_decided_on_nans_or_a_missing_point(check, args):
     assert check(*args).verdict == UNDECIDED
@@ -319,7 +320,7 @@ def test_every_check_cannot_be_decided_on_nans_or_a_missing_point(check, args):
 # --- the paper's own numbers -------------------------------------------------------------------
 
 def test_paper_tables_4_and_6_satisfy_conclusion_1_under_the_check():
-    checks = ts.paper_checks()
+    checks = cs.paper_checks()
     assert checks["Table 4"].verdict == REPRODUCED
     assert checks["Table 6 floating"].verdict == REPRODUCED
 
@@ -327,20 +328,20 @@ def test_paper_tables_4_and_6_satisfy_conclusion_1_under_the_check():
 def test_paper_table6_fixed_satisfies_conclusion_2_read_as_a_trend():
     # Table 6 fixed Hr (cm) over d1 = 2, 5, 10, 15 cm: 3.50, 2.39, 1.48, 2.18 -- a falling
     # trend (rank correlation -0.8) that is not strictly monotone; the check says both.
-    c = ts.paper_checks()["Table 6 fixed"]
+    c = cs.paper_checks()["Table 6 fixed"]
     assert c.parts == {"Hr falls with d1 for d1 >= 0.02 m": True, "argmin Ht1 at d1 = 0 m": True}
     assert c.verdict == REPRODUCED and "-0.80" in c.found and "0.1 to 0.15" in c.found
 
 
 def test_fixed_check_not_reproduced_when_hr_trend_is_flat():
-    assert ts.fixed_immersion_check(D1, [6, 4.8, 3.5, 2.4, 3.6, 3.0], [1.5, 0.6, 1.7, 3, 4.3, 6]).verdict \
+    assert cs.fixed_immersion_check(D1, [6, 4.8, 3.5, 2.4, 3.6, 3.0], [1.5, 0.6, 1.7, 3, 4.3, 6]).verdict \
         == NOT_REPRODUCED
 
 
 # --- conclusions.md ------------------------------------------------------------------------------
 
 def test_conclusions_reproduced_on_studies_built_to_satisfy_them(tmp_path):
-    summary = ts.conclusions(immersion_study(), length_study(), density_study(), tmp_path / "c.md")
+    summary = cs.conclusions(immersion_study(), length_study(), density_study(), tmp_path / "c.md")
     assert summary.verdict.tolist() == [REPRODUCED] * 4
     md = (tmp_path / "c.md").read_text()
     assert md.isascii() and md.count("**Test.**") == 4 and md.count("**Verdict: reproduced.**") == 4
@@ -354,7 +355,7 @@ def test_conclusions_not_reproduced_on_studies_built_to_violate_them(tmp_path):
     fixed["reflected_height"] = fixed["reflected_height"][::-1].copy()
     length = length_study(transmitted=np.array([0.5, 5, 2, 7, 1.5, 2.5, 3]) / 100)
     density = density_study(transmitted_height_1=np.array([1.0, 2.0, 3.0]) / 100)
-    summary = ts.conclusions(immersion_study(floating, fixed), length, density, tmp_path / "c.md")
+    summary = cs.conclusions(immersion_study(floating, fixed), length, density, tmp_path / "c.md")
     assert summary.verdict.tolist() == [NOT_REPRODUCED] * 4
 
 
@@ -364,8 +365,8 @@ def test_conclusions_say_a_smoke_run_cannot_judge_them(tmp_path):
     immersion = immersion_study(nan6, nan6)
     length = length_study(np.full(7, np.nan), np.full(7, np.nan))
     density = density_study(transmitted_height_1=np.full(3, np.nan))
-    summary = ts.conclusions(immersion, length, density, tmp_path / "c.md")
-    assert summary.verdict.tolist() == [ts.NOT_JUDGED] * 4
+    summary = cs.conclusions(immersion, length, density, tmp_path / "c.md")
+    assert summary.verdict.tolist() == [cs.NOT_JUDGED] * 4
     md = (tmp_path / "c.md").read_text()
     assert "cannot judge the paper's conclusions" in md and "Verdict" not in md and REPRODUCED not in md
 
@@ -374,7 +375,7 @@ def test_conclusions_cannot_be_decided_where_one_study_point_is_missing(tmp_path
     floating = _paper_floating()
     floating["reflected_height"] = floating["reflected_height"].copy()
     floating["reflected_height"][2] = np.nan
-    summary = ts.conclusions(immersion_study(floating), length_study(), density_study(), tmp_path / "c.md")
+    summary = cs.conclusions(immersion_study(floating), length_study(), density_study(), tmp_path / "c.md")
     assert summary.verdict.tolist()[0] == UNDECIDED
     assert "**Verdict: cannot be decided.**" in (tmp_path / "c.md").read_text()
 

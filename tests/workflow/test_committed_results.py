@@ -15,7 +15,7 @@ import yaml
 
 from sphtank import scenes
 from sphtank.analysis.fixed_box import profile_face_decay
-from sphtank.reproduction import table_study, tables
+from sphtank.reproduction import conclusions, table_study, tables
 from sphtank.reproduction.table_case2 import write as case2_table
 
 from conftest import csv_blocks
@@ -137,7 +137,7 @@ def test_spread_table_and_conclusions_follow_from_the_committed_analyses(profile
     for name in ("immersion", "length", "density"):
         with xr.open_dataset(out / "studies" / f"{name}.nc") as ds:
             studies[name] = ds.load()
-    table_study.conclusions(studies["immersion"], studies["length"], studies["density"], tmp_path / "c.md",
+    conclusions.conclusions(studies["immersion"], studies["length"], studies["density"], tmp_path / "c.md",
                             spread=read_spread(out / "tables" / "run_to_run_spread.csv"))
 
     def body(path):  # the source lines name the drawing commit

@@ -2,8 +2,7 @@
 Markdown, or conclusions.md, from the study datasets results/<profile>/studies/*.nc."""
 import logging
 
-
-from sphtank.reproduction import table_study
+from sphtank.reproduction import conclusions, table_study
 from sphtank.reproduction import rules
 
 NEEDS = {"table4": ("immersion",), "table5": ("immersion",), "table6": ("immersion",),
@@ -24,7 +23,7 @@ if table == "conclusions":
     if spread is not None:
         from sphtank.reproduction.spread import read_spread
         spread = read_spread(spread)
-    result = table_study.conclusions(*studies, snakemake.output.md, spread=spread)
+    result = conclusions.conclusions(*studies, snakemake.output.md, spread=spread)
     logging.info("verdicts: %s", "; ".join(f"{c}: {v}" for c, v in zip(result.conclusion, result.verdict)))
 else:
     getattr(table_study, table)(*studies, snakemake.output.csv, snakemake.output.md)

@@ -22,7 +22,7 @@ from sphtank.output.netcdf import provenance_comment, provenance_details, write_
 CM = 100.0
 
 # column -> (unit, what it is, its value from one analysis.nc); the first four are the numbers
-# the conclusions' checks compare (table_study.Check.quantities names them)
+# the conclusions' checks compare (conclusions.Check.quantities names them)
 QUANTITIES = {
     "Hi_cm": ("cm", "incident height (three gauges)", lambda a: CM * float(a["incident_height"])),
     "Hr_cm": ("cm", "reflected height (three gauges)", lambda a: CM * float(a["reflected_height"])),
