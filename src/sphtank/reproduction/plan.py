@@ -1,0 +1,189 @@
+"""The workflow's plan: which cases a profile runs, with which scene overrides and inputs,
+the run-to-run spread's replicas and the benchmark's runs, all from config/config.yaml.
+
+The Snakemake rules (workflow/rules/*.smk) only wire files to these answers and to the
+library's calls; what a case is lives here, where it is tested. Paths are relative to the
+workflow's directory, which the workflow passes in (`root`); nothing here finds the
+repository by itself.
+"""
+from __future__ import annotations
+
+import hashlib
+import re
+import warnings
+from pathlib import Path
+
+from sphtank.benchmarks import accuracy
+from sphtank.reproduction import cases as study_cases
+from sphtank.reproduction.spread import OWN_RUN
+from sphtank.scenes import SceneError, load, merge, read_yaml
+
+# the packages whose code decides what a run writes: an edit there reruns the cases
+SOLVER_PACKAGES = ("scenes", "solver", "simulation", "output", "theory")
+SOLVER_MODULES = ("provenance.py",)
+
+
+def solver_hash(package: Path) -> str:
+    """Content hash (16 hex digits) of the packages that decide what a run writes
+    (SOLVER_PACKAGES, SOLVER_MODULES) under the installed package folder `package`: an edit
+    of the solver reruns the cases, one of the analysis, the reproduction's tables and
+    figures, the benchmarks or the command line does not (Snakemake does not track the
+    modules a script imports)."""
+    h = hashlib.sha256()
+    for name in SOLVER_PACKAGES:
+        folder = package / name
+        for p in sorted(folder.rglob("*.py")) + sorted(folder.rglob("*.yaml")):
+            h.update(str(p.relative_to(package)).encode())
+            h.update(p.read_bytes())
+    for name in SOLVER_MODULES:
+        h.update((package / name).read_bytes())
+    return h.hexdigest()[:16]
+
+
+def case_pattern(cases, exclude=False) -> str:
+    """A wildcard constraint matching exactly the given case names (or all others); the case
+    wildcard is always followed by '/' in the rules' paths."""
+    names = "|".join(re.escape(c) for c in sorted(cases)) or "(?!)"
+    return f"(?!(?:{names})/)[^/]+" if exclude else f"(?:{names})"
+
+
+class Plan:
+    """The cases of a workflow run. config: the workflow's config dict; root: its directory
+    (the scene files are under root/config/cases)."""
+
+    def __init__(self, config: dict, root: Path | str = "."):
+        self.config = config
+        self.root = Path(root)
+        self.profile = config["profile"]
+        if self.profile not in config["profiles"]:
+            raise ValueError(f"config profile = {self.profile!r}: must be one of {', '.join(config['profiles'])}")
+        self.study = config.get("study")
+        self.study_cases = study_cases.study_cases(self.study) if self.study else {}
+        self.study_members = study_cases.study_members(self.study) if self.study else {}
+        self.study_base = f"config/cases/{self.study['base']}.yaml" if self.study else None
+        self.study_base_doc = read_yaml((self.root / self.study_base).read_text()) if self.study else None
+        self.spread = config.get("spread") or {"replicas": {}, "cases": {}}
+
+    # ------------------------------------------------------------------ cases
+    def case_overrides(self, profile: str, case: str) -> dict:
+        """Scene overrides of a case: the study's layout for a study case (an engine case's own
+        from config engine_cases), then the profile's."""
+        prof = self.config["profiles"][profile]
+        if case not in self.study_cases:
+            return merge(self.config["engine_cases"].get(case) or {}, prof)
+        dx = prof.get("numerics", {}).get("dx")
+        c = self.study_cases[case]
+        out = merge(study_cases.scene_overrides(c, self.study, self.study_base_doc, dx=dx), prof)
+        if c.snapshots:
+            out = merge(out, {"output": {"snapshot_times": list(
+                study_cases.snapshot_times(c, out["run"]["duration"], self.study))}})
+        return out
+
+    def case_wave(self, case: str):
+        """The calibrated wave (a key of config waves) whose stroke a case's paddle uses, or None."""
+        if case in self.study_cases:
+            return study_cases.wave_name(self.study_cases[case], self.config["waves"],
+                                         self.study_base_doc["wavemaker"]["wave_height"])
+        return self.config.get("calibrated_cases", {}).get(case)
+
+    def case_inputs(self, profile: str, case: str) -> dict:
+        """The base scene, and the calibration whose stroke a structure case uses."""
+        out = {"base": self.study_base if case in self.study_cases else f"config/cases/{case}.yaml"}
+        wave = self.case_wave(case)
+        if wave is not None:
+            out["calibration"] = f"results/{profile}/calibration/{wave}.json"
+        return out
+
+    def check_case_scenes(self, cases) -> list:
+        """Validate every scene the workflow will write for this profile before any job runs, so
+        that a bad value in config.yaml (a study's d1 that puts the body under the bed) or in a
+        case file stops the DAG with the scene's own message instead of failing its write_case
+        after the calibrations have run.  About 20 ms a scene; SceneWarnings are left to
+        write_case.  Returns the cases whose scene asks for snapshots (their run declares
+        fields.nc)."""
+        bad, snapshots = [], []
+        for case in cases:
+            base = self.root / self.case_inputs(self.profile, case)["base"]
+            try:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    scene = load(base, self.case_overrides(self.profile, case))
+            except SceneError as exc:
+                origin = "config.yaml study" if case in self.study_cases else self.case_inputs(self.profile, case)["base"]
+                bad.append(f"{case} (from {origin}, profile {self.profile}): {exc}")
+                continue
+            if scene.output.snapshot_times:
+                snapshots.append(case)
+        if bad:
+            raise ValueError(f"{len(bad)} case(s) of the workflow cannot run; nothing was started:\n"
+                             + "\n".join(bad))
+        return snapshots
+
+    def study_runs(self, study: str, profile: str) -> list:
+        return [f"results/{profile}/cases/{case.name}/run.nc" for _, case in self.study_members[study]]
+
+    def study_analyses(self, study: str, profile: str) -> list:
+        return [f"results/{profile}/cases/{case.name}/analysis.nc" for _, case in self.study_members[study]]
+
+    def nearest_cases(self, study: str, wanted) -> list:
+        """The study's cases nearest the given values of its first parameter (a field figure's
+        snapshot cases), or [] for None."""
+        if wanted is None:
+            return []
+        rows = self.study_members[study]
+        key = list(rows[0][0])[0]
+        return [min(rows, key=lambda r: abs(r[0][key] - v))[1].name for v in wanted]
+
+    # ------------------------------------------------------------------ benchmark
+    def benchmark_runs(self, profile: str) -> dict:
+        """The run-time-against-error benchmark's runs (benchmarks.accuracy), by name."""
+        spec = self.config.get("benchmark", {}).get(profile)
+        if not spec:
+            return {}
+        runs = accuracy.plan(spec["dx"], spec.get("vary_at", []), spec.get("short_dx"),
+                             tuple(spec.get("metrics", accuracy.METRICS)))
+        return {r["name"]: r for r in runs}
+
+    # ------------------------------------------------------------------ spread
+    def spread_cases(self, profile: str) -> list:
+        """The study cases a profile reruns for the spread (config spread.cases.<profile>),
+        checked to be cases of the study: a wrong name stops the DAG, named by its key."""
+        cases = list((self.spread.get("cases") or {}).get(profile) or [])
+        unknown = [c for c in cases if c not in self.study_cases]
+        if unknown:
+            raise ValueError(f"config spread.cases.{profile} = {unknown}: not cases of the study; valid: "
+                             + ", ".join(self.study_cases))
+        return cases if self.spread.get("replicas") else []
+
+    def replica_overrides(self, replica: str) -> dict:
+        """A replica's scene overrides on its case's: its own, and no snapshots (no figure
+        reads a replica's fields)."""
+        if replica not in self.spread["replicas"]:
+            raise ValueError(f"replica {replica!r}: not in config spread.replicas "
+                             f"({', '.join(self.spread['replicas'])})")
+        return merge({"output": {"snapshot_times": []}}, self.spread["replicas"][replica])
+
+    def spread_runs(self, profile: str) -> list:
+        """[case, run label, analysis path] of every run of the profile's spread: each case's own
+        run (label spread.OWN_RUN) and its replicas."""
+        out = []
+        for case in self.spread_cases(profile):
+            out.append([case, OWN_RUN, f"results/{profile}/cases/{case}/analysis.nc"])
+            out += [[case, r, f"results/{profile}/spread/{case}/{r}/analysis.nc"] for r in self.spread["replicas"]]
+        return out
+
+    def check_spread_scenes(self) -> None:
+        """Each replica's scene, on the first spread case's, is valid before any job runs."""
+        cases = self.spread_cases(self.profile)
+        if not cases:
+            return
+        case = cases[0]
+        base = self.root / self.case_inputs(self.profile, case)["base"]
+        for replica in self.spread["replicas"]:
+            try:
+                load(base, merge(self.case_overrides(self.profile, case), self.replica_overrides(replica)))
+            except SceneError as exc:
+                raise ValueError(f"config spread.replicas.{replica}: {exc}") from None
+
+
+__all__ = ["Plan", "solver_hash", "case_pattern", "SOLVER_PACKAGES"]
