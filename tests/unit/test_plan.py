@@ -1,0 +1,71 @@
+"""The workflow's plan (sphtank.reproduction.plan) on the project's config.yaml: the cases
+a profile runs and what each is, decided in the library and read by the rules."""
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+
+from sphtank.reproduction.plan import Plan, case_pattern, solver_hash
+
+ROOT = Path(__file__).resolve().parents[2]
+CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+
+
+def plan(profile="quick", **changes):
+    return Plan({**CONFIG, "profile": profile, **changes}, root=ROOT)
+
+
+def test_the_study_has_the_papers_20_cases_each_once():
+    assert len(plan().study_cases) == 20
+
+
+@pytest.mark.parametrize("profile", ["quick", "paper", "smoke"])
+def test_every_case_gets_its_profiles_resolution(profile):
+    p = plan(profile)
+    dx = CONFIG["profiles"][profile]["numerics"]["dx"]
+    for case in [*CONFIG["engine_cases"], "fixed_box", "peng2013", *p.study_cases]:
+        assert p.case_overrides(profile, case)["numerics"]["dx"] == dx, case
+
+
+def test_a_structure_case_reads_its_waves_calibration_and_an_engine_case_none():
+    p = plan()
+    case = next(iter(p.study_cases))
+    inputs = p.case_inputs("quick", case)
+    assert inputs["base"] == p.study_base and re.fullmatch(r"results/quick/calibration/\w[\w.]*\.json", inputs["calibration"])
+    assert "calibration" not in p.case_inputs("quick", "dam_break")
+
+
+def test_an_unknown_profile_and_a_wrong_spread_case_are_named():
+    with pytest.raises(ValueError, match="config profile = 'fast'"):
+        plan("fast")
+    bad = {**CONFIG["spread"], "cases": {"quick": ["no_such_case"]}}
+    with pytest.raises(ValueError, match=r"config spread.cases.quick = \['no_such_case'\]"):
+        plan(spread=bad).spread_cases("quick")
+
+
+def test_a_replica_has_no_snapshots_and_its_cases_own_run_comes_first():
+    p = plan()
+    for replica in p.spread["replicas"]:
+        assert p.replica_overrides(replica)["output"]["snapshot_times"] == []
+    runs = p.spread_runs("quick")
+    assert runs and runs[0][2].endswith(f"cases/{runs[0][0]}/analysis.nc")
+
+
+def test_the_case_pattern_matches_exactly_its_cases():
+    only = re.compile(case_pattern(["fixed_box", "peng2013"]))
+    others = re.compile(case_pattern(["fixed_box", "peng2013"], exclude=True))
+    assert only.fullmatch("fixed_box") and not only.fullmatch("fixed_box2")
+    assert others.match("dam_break/") and not others.match("fixed_box/")
+
+
+def test_the_solver_hash_follows_the_solvers_sources_and_not_the_rest(tmp_path):
+    for name in ("scenes", "solver", "simulation", "output", "theory", "analysis"):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "a.py").write_text("x = 1\n")
+    (tmp_path / "provenance.py").write_text("")
+    before = solver_hash(tmp_path)
+    (tmp_path / "analysis" / "a.py").write_text("x = 2\n")
+    assert solver_hash(tmp_path) == before
+    (tmp_path / "solver" / "a.py").write_text("x = 2\n")
+    assert solver_hash(tmp_path) != before
