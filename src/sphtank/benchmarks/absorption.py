@@ -6,7 +6,7 @@ paddle, now only absorbing, should send nothing out again.  Three gauges near th
 separate what comes in from what goes out (analysis.paddle).  The wall stands far enough
 that the outgoing train has passed the gauges before its reflection's steady part
 arrives, and the train is long enough for two whole periods of returning wave at every
-gauge.  Used by tests/physics/test_absorption.py (coarse dx) and by `snakemake
+gauge.  Used by tests/physics/test_paddle_absorption.py (coarse dx) and by `snakemake
 benchmark`'s benchmark_absorption rule (the profile's dx), which writes
 results/<profile>/benchmark/absorption.{csv,md}.
 """
