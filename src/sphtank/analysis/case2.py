@@ -38,6 +38,9 @@ read_reference(directory) -> Reference | None
 rmse_table(run, scene_or_H, reference, window) -> (table, sph)   (Table 2 form)
 amplitude_spectrum(t, x, window, period=None) -> Spectrum        (Fig. 7)
 sph_series(run, column) -> (t, x)                               (the run's series of a column)
+
+Why about 460 lines: the experiment's file format and its checks, the RMSE of Table 2
+and the spectra of Fig. 7 are one comparison against one dataset.
 """
 from __future__ import annotations
 

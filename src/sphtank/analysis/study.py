@@ -7,6 +7,9 @@ warning: the paper's W1-W2 is 0.49 L); Ht1 and Ht2 at W3 by a harmonic fit over 
 the energy fluxes of Table 5; the motion extremes of Figs. 11 and 15 and the line tensions.
 collect_study: one xarray dataset per study with its parameter as a dimension
 (results/<profile>/studies/<study>.nc), holding these numbers and the series.
+
+Why about 400 lines: one case's analysis and the gathering of a study's cases write the
+same variables, whose names and units are defined once here.
 """
 from __future__ import annotations
 

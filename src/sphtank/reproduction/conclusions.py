@@ -3,7 +3,12 @@ datasets and on the paper's own printed numbers, each with a verdict, the margin
 decides it and that margin set against the run-to-run spread.
 
 The study tables (Tables 4-6, the length and density studies) are in table_study.py, which
-this module reads the study's numbers through."""
+this module reads the study's numbers through.
+
+Why about 520 lines: each conclusion's test, its margin, and the sentences that state it
+in conclusions.md belong together; conclusions() (about 90 lines) writes the document in
+the order a reader reads it.
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass, field

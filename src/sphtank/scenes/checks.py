@@ -6,7 +6,11 @@ mooring lines' anchors and pretensions, the probes' places on the bodies they si
 Every check appends `key = value: what would be valid` to a list of problems, so that a
 scene's problems are all reported at once, before anything runs (scenes/load.py raises
 them as one SceneError). The derived values are kept apart from the document, so that a
-written scene reloads to the same scene."""
+written scene reloads to the same scene.
+
+Why about 500 lines: each check is short, but a scene has many sections; they stay
+together so that every problem of a scene is found in one pass.
+"""
 from __future__ import annotations
 
 import copy

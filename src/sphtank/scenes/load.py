@@ -1,9 +1,12 @@
 """Load and validate a scene (one case) into frozen dataclasses.
 
-A scene is a YAML file checked against ``schemas/scene.schema.yaml`` (also reachable
+A scene is a YAML file checked against ``scenes/schema.yaml`` (also reachable
 as ``workflow/schemas/scene.schema.yaml``).  Every problem is reported before any
 compute starts, as ``key = value: what would be valid``.  Units are SI and are
 stated once, in the field comments below and in the schema's descriptions.
+
+Why about 480 lines: most of it is the scene's frozen dataclasses, one per section of
+schema.yaml, with each field's unit.
 """
 from __future__ import annotations
 

@@ -38,6 +38,10 @@ This is the same field as the cosh/sinh form of (10.3) but it stays bounded
 for any number of modes.  The matching equations are (10.5): continuity of
 phi projected on the channel modes, continuity of u projected on the
 open-water modes Z_n over the whole depth (u = 0 on the vertical faces).
+
+Why one file of about 740 lines: the matched expansion is one linear system whose
+modes, inner products, matching equations and force integrals share their notation;
+split, each piece would need the others' conventions restated.
 """
 
 from __future__ import annotations

@@ -82,6 +82,10 @@ Response of the body (R.9), roll axis at the centre of gravity:
 X = (sway, heave, roll) complex motion amplitudes per unit incident
 amplitude (m/m, m/m, rad/m), referred to the incident crest at x = 0 at
 t = 0 (motion x(t) = Re[X A exp(-i omega t)]).
+
+Why one file of about 610 lines: the three radiation problems share the channels and
+matching of mei_black and are solved together into one response; the class's long
+__init__ assembles that one system.
 """
 
 from __future__ import annotations
