@@ -267,33 +267,6 @@ class SnapshotWriter:
             "step": ("snapshot", np.array(self.steps, dtype=np.int64), {"long_name": "step number"}),
             "particle": ("particle", np.arange(n), {"long_name": "particle id"})})
 
-    def _paddle_vars(self, nt):
-        """The paddle's motion as applied and, with active absorption, what drove its correction."""
-        wm = self.model.scene.wavemaker
-        if wm is None:
-            return {}
-        motion = np.array(self.rows["paddle"], dtype=float).reshape(nt, 2)
-        flap = wm.type == "flap"
-        out = {
-            "paddle_displacement": ("time", motion[:, 0],
-                                    {"units": "rad" if flap else "m",
-                                     "long_name": "flap angle, top towards +x" if flap
-                                     else "piston displacement from its rest position"}),
-            "paddle_velocity": ("time", motion[:, 1],
-                                {"units": "rad s-1" if flap else "m s-1",
-                                 "long_name": "flap angular velocity" if flap else "piston velocity"}),
-        }
-        if self.model._absorbing:
-            ab = np.array(self.rows["absorption"], dtype=float).reshape(nt, 3)
-            out["absorption_elevation"] = ("time", ab[:, 0], {
-                "units": "m", "long_name": "reflected elevation eta_R = eta_M - eta_T at the absorption gauge, "
-                "unfiltered (8.7, 8.13)"})
-            out["absorption_signal"] = ("time", ab[:, 1], {
-                "units": "m", "long_name": "filtered and compensated elevation e_c the gain acts on (8.14-8.16)"})
-            out["absorption_velocity"] = ("time", ab[:, 2], {
-                "units": "m s-1", "long_name": "paddle velocity beyond the target, u_c + u_d (8.8, 8.10)"})
-        return out
-
     def finalize(self, sim, status: str):
         ds = self.dataset()
         ds.attrs.update(_provenance(sim))
