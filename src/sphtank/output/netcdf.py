@@ -54,10 +54,34 @@ def write_result(ds, path: str | Path, status: str, encoding: dict | None = None
     return write_netcdf(ds, partial_path(path), encoding=encoding)
 
 
+REFERENCES = ("Ren et al., SPH simulation of a moored floating breakwater in regular waves (the study "
+              "reproduced); Mei & Black 1969, J. Fluid Mech. 38 (the fixed box's linear theory); Peng et al. "
+              "2013 (validation case 2's experiment); Koshizuka & Oka 1996 (the dam break); the method: "
+              "docs/method.md of sphtank")
+
+
+def cf_attributes(ds, path: Path) -> None:
+    """The CF global attributes (Conventions, title, source, references, history), filled in
+    where the dataset does not set them; history gains a line for this write."""
+    from sphtank import __version__
+    from sphtank.provenance import utc_now
+
+    a = ds.attrs
+    a.setdefault("Conventions", "CF-1.8")
+    case = a.get("case") or a.get("study")
+    a.setdefault("title", f"sphtank {path.stem}" + (f" of {case}" if case else ""))
+    a.setdefault("source", f"sphtank {__version__}, a 2D weakly compressible SPH wave tank")
+    a.setdefault("references", REFERENCES)
+    line = f"{utc_now()}: {path.name} written by sphtank {__version__}"
+    a["history"] = f"{a['history']}\n{line}" if a.get("history") else line
+
+
 def write_netcdf(ds, path: str | Path, encoding: dict | None = None) -> Path:
     """Write a dataset to a temporary name beside ``path`` and rename it when complete,
-    so that an interrupted write never leaves a file that looks finished."""
+    so that an interrupted write never leaves a file that looks finished. The CF global
+    attributes are filled in (cf_attributes)."""
     path = Path(path)
+    cf_attributes(ds, path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
