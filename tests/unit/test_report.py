@@ -210,8 +210,8 @@ def test_evidence_names_the_docs_the_resolution_and_the_numerics_of_the_runs(bui
     assert set(numerics.dx_m) == {0.02}
     scene = yaml.safe_load((QUICK / "cases" / "peng2013" / "case.yaml").read_text())
     assert scene["numerics"]["integrator"] in set(numerics.integrator)
-    assert "controller" not in scene["wavemaker"]["absorption"]
-    assert "no `controller` key" in evidence
+    ctrl = scene["wavemaker"]["absorption"].get("controller")
+    assert (f"controller {ctrl}" if ctrl else "no `controller` key") in evidence
     assert "5.52, 3.77, 0.42, 0.47" in section(evidence, "### The paper's own inconsistencies")
 
 

@@ -14,7 +14,7 @@ numerics:
   sound_speed_coefficient: 10
   alpha: 0.01
   cfl: 0.2
-  integrator: verlet
+  integrator: symplectic
   density_diffusion: 0.1
   verlet_reset_every: 40
   xsph_epsilon: 0.0
@@ -36,11 +36,16 @@ wavemaker:
   ramp_periods: 2
   absorption:
     enabled: true
+    controller: resonant
     gain: frequency
     drift_periods: 4.0
     limit_acceleration: 2.0
+    bandwidth: 0.3
+    filter_order: 1
+    filter_cutoff: 12.0
     gauge_offset: 0.1
-  stroke: 0.02464612821465758
+    gauge_width: 0.03
+  stroke: 0.024351215180973346
   hinge_height: 0.0
   phase: 0.0
 damping:
