@@ -103,13 +103,13 @@ class Plan:
         fields.nc)."""
         bad, snapshots = [], []
         for case in cases:
-            base = self.root / self.case_inputs(self.profile, case)["base"]
+            base = self.case_inputs(self.profile, case)["base"]
             try:
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore")
-                    scene = load(base, self.case_overrides(self.profile, case))
+                    scene = load(self.root / base, self.case_overrides(self.profile, case))
             except SceneError as exc:
-                origin = "config.yaml study" if case in self.study_cases else self.case_inputs(self.profile, case)["base"]
+                origin = "config.yaml study" if case in self.study_cases else base
                 bad.append(f"{case} (from {origin}, profile {self.profile}): {exc}")
                 continue
             if scene.output.snapshot_times:

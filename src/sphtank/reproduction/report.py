@@ -20,6 +20,9 @@ Every number of the report is one of those files' numbers or is computed from th
 (a mean, a largest value, a ratio). A missing file is named, not fatal: the smoke profile,
 whose runs hold no steady waves, gets a report too. The report names files relative to the
 repository (results/<profile>/...), never the directory it was read from.
+
+Why one file of about 990 lines: REPORT.md is one document whose sections share the readers of
+the committed outputs, the number formatting and the lists of disagreements they fill.
 """
 from __future__ import annotations
 
