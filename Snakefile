@@ -39,4 +39,5 @@ rule all:
                fig=["fig06_case2_elevations", "fig07_case2_spectra", "fig08_case2_motions",
                     "fig09_case2_tensions"]),
         rules.study.input,
+        *([f"results/{PROFILE}/tables/numerics_comparison.csv"] if PLAN.paper_numerics_profile(PROFILE) else []),
         f"results/{PROFILE}/REPORT.md",

@@ -5,12 +5,43 @@ profile: paper            # paper | quick | smoke  (snakemake --config profile=q
 profiles:
   paper:                  # the paper's resolution
     numerics: {dx: 0.01}
+    paper_numerics_profile: paper_paper_numerics   # its tables beside ours (tables/numerics_comparison)
   quick:                  # half the paper's resolution: minutes per case
     numerics: {dx: 0.02}
+    paper_numerics_profile: quick_paper_numerics
   smoke:                  # coarse and short: a test of the workflow, not of the physics
     numerics: {dx: 0.04}
     run: {duration: 1.2}
     output: {snapshot_times: [0.0]}
+  # the same resolutions with the paper's numerics (the case files as they are), for the
+  # tables' "paper numerics" column: snakemake --cores 2 --config profile=quick_paper_numerics
+  paper_paper_numerics:
+    numerics_set: paper
+    numerics: {dx: 0.01}
+  quick_paper_numerics:
+    numerics_set: paper
+    numerics: {dx: 0.02}
+
+# Numerics sets: `numerics` overrides put on every case file before the case's own workflow
+# overrides (engine_cases, the study's layout) and the profile's.  A profile runs `default`
+# unless it names another (numerics_set).  What each set measures against its run time:
+# docs/performance.md (sphtank.benchmarks.numerics_sets, `snakemake benchmark_numerics`).
+numerics_sets:
+  # ASSUMPTION (ours, not the paper's; chosen by the accuracy benchmark, docs/performance.md):
+  # Fourtakas' density diffusion (method.md 3.7), a kernel of h = 2.5 dx and a tenth of the
+  # paper's viscosity, which keep the wave (at dx = 0.02: 1.4 %/m of height decay instead of
+  # 5.7), the symplectic scheme (Verlet's density step with this diffusion and kernel grows a
+  # checkerboard in still water, stopped at 0.38 s), bodies laid along their outline (their
+  # exact draft) and the paper's corrected DBC (the modified DBC at h = 2.5 dx made case 1's
+  # probe noise twice as large and let the dam break through the bed at 0.9 s)
+  default:
+    density_diffusion: 0.1
+    density_diffusion_form: fourtakas
+    h_over_dx: 2.5
+    alpha: 0.001
+    integrator: symplectic
+    body_particles: outline
+  paper: {}               # the case files' numerics: the paper's (method.md Decisions)
   # (the smoke profile's 1.2 s hold no steady waves: its fixed-box table and figure test
   #  the plumbing only, with the window below clipped to the last period of the run)
 
@@ -18,7 +49,7 @@ profiles:
 # (default 2: one job uses both cores).  The smoke profile's scenes (a few thousand
 # particles) run 4.7 s on two threads and 5.7 s on one (measured), so two one-thread jobs
 # side by side finish its 24 runs sooner.
-run_threads: {paper: 2, quick: 2, smoke: 1}
+run_threads: {paper: 2, quick: 2, smoke: 1, paper_paper_numerics: 2, quick_paper_numerics: 2}
 
 # engine validation cases (config/cases/<name>.yaml), each with scene overrides of its own
 engine_cases:
@@ -29,7 +60,9 @@ engine_cases:
     # (docs/validation.md, still water); relaxed, 1.1 %.  The base scene, which tests and
     # benchmarks build on, and the wave cases keep the paper's lattice start.
     numerics: {relaxation_time: 4.0}
-  dam_break: {}
+  dam_break:
+    # the violent flow keeps its case file's viscosity (alpha = 0.1) in every numerics set
+    numerics: {alpha: 0.1}
 # the dam break's surge front against this experiment (table and figure of the engine case)
 dam_break:
   reference: config/reference/dambreak_front_koshizuka_oka_1996.txt
@@ -63,11 +96,13 @@ fixed_box:
   # K_R at the seaward face: incident and reflected waves with the linear wavenumber fitted to
   # the gauges F1-F8 (1.4-2.1 m) with a fixed amplitude decay, Mei & Black through the same fit
   face_gauges: [F1, F2, F3, F4, F5, F6, F7, F8]
-  face_decay_per_m:    # ASSUMPTION, measured here: the empty tank's H1 decay with the case's
+  face_decay_per_m:    # ASSUMPTION, measured here: the empty tank's H1 decay with the profile's
                        # numerics (delta-SPH 0.1), T = 1 s (docs/validation.md, case 1)
-    quick: 0.043       # dx = 0.02 (4.3 %/m measured)
-    paper: 0.046       # dx = 0.01 (4.6 %/m measured)
-    smoke: 0.045       # dx = 0.04 (not measured; a plumbing profile)
+    quick_paper_numerics: 0.043   # dx = 0.02 (4.3 %/m measured)
+    paper_paper_numerics: 0.046   # dx = 0.01 (4.6 %/m measured)
+    quick: 0.014       # dx = 0.02, the default numerics (1.4 %/m measured, h = 2.5 dx)
+    paper: 0.014       # dx = 0.01: not yet measured; dx = 0.02's
+    smoke: 0.019       # dx = 0.04 (1.9 %/m measured, h = 2.5 dx; a plumbing profile)
 
 # validation case 2 (peng2013): steady periods of the RMSE table and the spectra (s)
 case2:
@@ -135,10 +170,9 @@ study:
   W4_to_damping: 0.6        # m: ASSUMPTION, as in case 2
   damping_length: 1.5       # in L (paper: about 1.5 L)
   steady_periods: 6         # whole steady periods at every gauge after the transients
-  fixed_density_diffusion: 0.0   # delta-SPH of the fixed-body cases (0: none, as the paper).
-                                 # The film over a fixed top near the SWL holds without it through
-                                 # numerics.negative_pressure (near_boundaries, the default;
-                                 # docs/assumptions.md)
+  # (fixed_density_diffusion: a delta-SPH coefficient for the fixed-body cases apart from the
+  #  numerics set's; not set: they take the set's, none with the paper's.  The film over a fixed
+  #  top near the SWL holds without it through numerics.negative_pressure, docs/assumptions.md)
   snapshot_periods_before_end: 2   # Figs. 13, 16: snapshots at t0 + k T/4, t0 = end - 2 T
   studies:
     immersion:              # Tables 4-6, Figs. 10-11: lf 0.63 m, T 1.0 s, 700 kg/m3

@@ -222,3 +222,27 @@ def test_workflow_table_flags_the_lattice_starts_peak_speed(lattice_start):
     speed = table[table.index.str.startswith("peak fluid speed")].iloc[0]
     assert not speed.within and 2.0 < speed.sph < 2.5
     assert table[table.index.str.startswith("pressure")].within.all()
+
+
+def test_verlet_with_a_wide_kernel_and_density_diffusion_is_unstable_and_warned_of(tmp_path):
+    """Verlet's leapfrog density step with delta = 0.1 at h = 2.5 dx grows a density
+    checkerboard below the free surface (dx = 0.02 m: stopped at 0.38 s in a 1 m, 2 m and
+    7 m tank, measured); the scene is warned of before any compute, and the symplectic
+    scheme holds the same water."""
+    from sphtank import scenes
+    from sphtank.scenes import SceneWarning
+    from conftest import CASES
+
+    wide = {"dx": 0.02, "h_over_dx": 2.5, "density_diffusion": 0.1}
+    over = {"tank": {"length": 1.0}, "run": {"duration": 0.6}, "probes": [], "gauges": [],
+            "output": {"snapshot_times": []}}
+    with pytest.warns(SceneWarning, match="integrator = 'verlet' with density_diffusion = 0.1"):
+        verlet = scenes.load(CASES / "still_water.yaml", {**over, "numerics": wide})
+    with pytest.raises(Exception, match="run unstable at t = 0.[2-5]"):
+        simulation.from_scene(verlet, tmp_path / "verlet").run()
+    symplectic = scenes.load(CASES / "still_water.yaml", {**over, "numerics": {**wide, "integrator": "symplectic"}})
+    simulation.from_scene(symplectic, tmp_path / "symplectic").run()
+    with xr.open_dataset(tmp_path / "symplectic" / "run.nc", engine="netcdf4") as run:
+        assert float(run.time[-1]) == pytest.approx(0.6)
+        # the lattice start's settling, not a growing mode: 0.084 m/s (3.5 % of sqrt(g d)) measured
+        assert float(run.max_speed.max()) < 0.05 * np.sqrt(G * DEPTH)

@@ -69,3 +69,31 @@ def test_the_solver_hash_follows_the_solvers_sources_and_not_the_rest(tmp_path):
     assert solver_hash(tmp_path) == before
     (tmp_path / "solver" / "a.py").write_text("x = 2\n")
     assert solver_hash(tmp_path) != before
+
+
+def test_a_profile_runs_the_default_numerics_set_and_its_paper_twin_the_case_files():
+    p = plan("quick")
+    default = CONFIG["numerics_sets"]["default"]
+    study_case = next(iter(p.study_cases))
+    for case in ["still_water", "fixed_box", "peng2013", study_case]:
+        num = p.case_overrides("quick", case)["numerics"]
+        assert all(num[k] == v for k, v in default.items()), case
+        twin = p.case_overrides("quick_paper_numerics", case)["numerics"]
+        assert not set(twin) & set(default) and twin["dx"] == 0.02, (case, twin)
+    # the case's own workflow overrides come after the set: the dam break keeps its viscosity
+    assert p.case_overrides("quick", "dam_break")["numerics"]["alpha"] == 0.1
+    # and the calibration's numerics are the set's with the profile's resolution
+    assert p.profile_numerics("quick") == {**default, "dx": 0.02}
+    assert p.profile_numerics("quick_paper_numerics") == {"dx": 0.02}
+
+
+def test_an_unknown_numerics_set_is_named_with_the_valid_ones():
+    profiles = {**CONFIG["profiles"], "quick": {"numerics_set": "best", "numerics": {"dx": 0.02}}}
+    with pytest.raises(ValueError, match=r"config profiles.quick.numerics_set = 'best': must be one of default, paper"):
+        plan("quick", profiles=profiles)
+
+
+def test_every_profiles_scenes_are_valid_with_its_numerics_set():
+    for profile in CONFIG["profiles"]:
+        p = plan(profile)
+        p.check_case_scenes([*CONFIG["engine_cases"], "fixed_box", "peng2013", *p.study_cases])

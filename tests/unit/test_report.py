@@ -1,4 +1,5 @@
-"""REPORT.md (sphtank.reproduction.report) built from the committed results/quick outputs into
+"""REPORT.md (sphtank.reproduction.report) built from the committed outputs at dx = 0.02 m (results/quick, or
+results/quick_paper_numerics) into
 a temporary folder: every section and table is there, its numbers are the CSVs' numbers, the
 run times are the run.nc attributes, no NaN is printed as 'nan' or left unexplained, and no
 machine path or internal note gets in. A profile with most of its outputs missing (a smoke
@@ -17,12 +18,15 @@ import xarray as xr
 from sphtank.reproduction import paper_tables, report
 
 ROOT = Path(__file__).resolve().parents[2]
-QUICK = ROOT / "results" / "quick"
+# the committed dx = 0.02 m profile: the default numerics' where committed, else the paper numerics'
+PROFILE = next((p for p in ("quick", "quick_paper_numerics") if (ROOT / "results" / p / "conclusions.md").is_file()),
+               "quick")
+QUICK = ROOT / "results" / PROFILE
 REPORT_COMMIT = "feedc0ffee0123456789"
 
-pytestmark = pytest.mark.skipif(not (QUICK / "conclusions.md").is_file(), reason="results/quick not committed here")
+pytestmark = pytest.mark.skipif(not (QUICK / "conclusions.md").is_file(), reason="no dx = 0.02 m profile committed here")
 
-SECTIONS = ("# Reproduction report: profile quick", "## Summary", "## The paper's tables beside ours",
+SECTIONS = (f"# Reproduction report: profile {PROFILE}", "## Summary", "## The paper's tables beside ours",
             "### Table 2: validation case 2, RMSE against the experiment",
             "### Table 4: floating body against immersion d1", "### Table 5: energy fluxes of the floating body",
             "### Table 6: fixed against floating body", "### Relative-length study", "### Density study",
@@ -42,7 +46,7 @@ def built(tmp_path_factory):
     mp = pytest.MonkeyPatch()
     mp.setattr(report, "git_commit", lambda: (REPORT_COMMIT, False))
     out = tmp_path_factory.mktemp("report") / "REPORT.md"
-    report.write_report(QUICK, "quick", out)
+    report.write_report(QUICK, PROFILE, out)
     mp.undo()
     return out, out.read_text()
 
@@ -90,7 +94,7 @@ def test_every_section_and_table_is_present(built):
 def test_header_names_profile_dx_and_the_commits_of_the_runs_and_the_report(built):
     _, text = built
     head = text[: text.index("## Summary")]
-    assert "Profile: **quick**" in head and "dx = 0.02 m" in head
+    assert f"Profile: **{PROFILE}**" in head and "dx = 0.02 m" in head
     for run in QUICK.glob("cases/*/run.nc"):
         with xr.open_dataset(run) as ds:
             assert str(ds.attrs["git_commit"])[:10] in head, run.parent.name
@@ -223,7 +227,7 @@ def test_no_machine_path_or_internal_note(built):
 
 
 def test_a_forbidden_string_stops_the_report():
-    r = report.Report(QUICK, "quick")
+    r = report.Report(QUICK, PROFILE)
     r.add("see " + "NOTES" + ".md")
     with pytest.raises(ValueError, match="must not"):
         r.text()

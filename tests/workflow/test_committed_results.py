@@ -1,4 +1,4 @@
-"""The committed tables of results/quick and results/paper follow from the committed runs by
+"""The committed tables of every profile under results/ follow from the committed runs by
 the current code: each table is rebuilt from its committed run.nc (or study dataset) and
 must equal the committed CSV number for number, the '#' provenance lines (which name the
 drawing commit) aside.  A change to the analysis or the tables that moves a committed
@@ -22,7 +22,8 @@ from conftest import csv_blocks
 
 ROOT = Path(__file__).resolve().parents[2]
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-PROFILES = ["quick", "paper"]
+# the profiles with committed runs (the default numerics' and the paper numerics' twins)
+PROFILES = [p for p in CONFIG["profiles"] if (ROOT / "results" / p / "cases").is_dir()]
 STUDY_TABLES = {"table4_floating_immersion": ("table4", "immersion"), "table5_energy_flux": ("table5", "immersion"),
                 "table6_fixed_vs_floating": ("table6", "immersion"), "table_length_study": ("table_length", "length"),
                 "table_density_study": ("table_density", "density")}

@@ -8,7 +8,7 @@ rule calibrate_waves:
     params:
         wave=lambda w: config["waves"][w.wave],
         x_target=lambda w: config["waves"][w.wave].get("x_target", config["calibration"]["x_target"]),
-        numerics=lambda w: config["profiles"][w.profile].get("numerics", {}),
+        numerics=lambda w: PLAN.profile_numerics(w.profile),
         overrides=config["calibration"].get("overrides", {}),
         skip_profiles=config["calibration"].get("skip_profiles", []),
         solver=SOLVER_HASH,

@@ -17,6 +17,8 @@ def report_inputs(w):
         tables.append("still_water_hydrostatics")
     if spread_cases(p):
         tables.append("run_to_run_spread")
+    if PLAN.paper_numerics_profile(p):
+        tables.append("numerics_comparison")
     return {
         "runs": [f"results/{p}/cases/{c}/run.nc" for c in cases],
         "cases": [f"results/{p}/cases/{c}/case.yaml" for c in cases],
@@ -49,3 +51,34 @@ rule report:
         from sphtank.reproduction.redraw import drawing_rules, redraw
 
         redraw(PROFILE, drawing_rules(workflow.rules), cores=workflow.cores)
+
+
+# tables/numerics_comparison: each headline number with the profile's numerics set beside the
+# same with the paper's numerics (the profile named by profiles.<p>.paper_numerics_profile,
+# read where its tables are present, never built from here) and the paper's
+from sphtank.reproduction.numerics_comparison import COMPARED as _COMPARED
+
+NUMERICS_COMPARED = sorted({stem for stem, *_ in _COMPARED})
+
+
+def numerics_comparison_inputs(w):
+    engine = config["engine_cases"]
+    stems = [s for s in NUMERICS_COMPARED
+             if not (s == "dam_break_front" and "dam_break" not in engine)
+             and not (s == "still_water_hydrostatics" and "still_water" not in engine)]
+    return [f"results/{w.profile}/tables/{s}.csv" for s in stems]
+
+
+rule table_numerics_comparison:
+    input:
+        numerics_comparison_inputs,
+    output:
+        csv="results/{profile}/tables/numerics_comparison.csv",
+        md="results/{profile}/tables/numerics_comparison.md",
+    params:
+        twin=lambda w: PLAN.paper_numerics_profile(w.profile),
+        numerics_set=lambda w: PLAN.numerics_set(w.profile),
+    log:
+        "results/{profile}/logs/table_numerics_comparison.log",
+    script:
+        "../scripts/table_numerics_comparison.py"

@@ -10,7 +10,15 @@ properties:
     description: which entry of profiles to run; results go to results/<profile>/
   profiles:
     type: object
-    description: per profile, nested scene overrides applied to every case
+    description: per profile, nested scene overrides applied to every case, and the numerics set it runs
+    additionalProperties:
+      type: object
+      properties:
+        numerics_set: {type: string, description: "a key of numerics_sets (default: default)"}
+        paper_numerics_profile: {type: string, description: "the profile of the same resolution with the paper's numerics, whose tables go beside this one's (tables/numerics_comparison)"}
+  numerics_sets:
+    type: object
+    description: named `numerics` overrides put on every case file before its workflow overrides; a profile runs `default` unless it names another
     additionalProperties: {type: object}
   run_threads:
     type: object

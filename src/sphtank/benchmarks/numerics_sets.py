@@ -28,7 +28,8 @@ Tests (METRICS), each a raw-signal measure:
   sits where it should), and the heave's standard deviation;
 - ``case1``: validation case 1 (fixed_box.yaml, 14 s, window 8-14 s): the mean |probe
   amplitude / Mei & Black - 1| over P2-P8, the largest probe noise ratio there (rms of the
-  raw pressure minus harmonics 0-3 over the first harmonic), K_R and K_T;
+  raw pressure minus harmonics 0-3 over the first harmonic), K_R and K_T, and Mei & Black's
+  for the box the particles represent;
 - ``case2``: validation case 2 (peng2013.yaml, 20 s, window 8-20 s): the smallest share of
   a line's tension variance in harmonics 1-3 and the largest fraction of samples with a
   line below 1 % of its pretension.
@@ -163,7 +164,8 @@ def _measure_case1(ds, scene):
              for p in CASE1_PROBES]
     return err, {"probe_error": err, "noise_ratio_max": float(np.nanmax(noise)),
                  "noise_ratios": {p: float(v) for p, v in zip(CASE1_PROBES, noise)},
-                 "K_R": float(waves["K_R_sph_two_point"]), "K_T": float(waves["K_T_sph"])}
+                 "K_R": float(waves["K_R_sph_two_point"]), "K_T": float(waves["K_T_sph"]),
+                 "K_R_theory": float(waves["K_R_theory"]), "K_T_theory": float(waves["K_T_theory"])}
 
 
 def _measure_case2(ds, scene):

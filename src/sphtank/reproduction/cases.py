@@ -135,8 +135,10 @@ def scene_overrides(case: StudyCase, study_cfg, base_doc, dx=None):
         body.update(motion="fixed")
         # a fixed top near the still water level carries a film one or two particles thick
         # that, without density diffusion, loses density until the run stops (measured at
-        # dx = 0.02: d1 = 2 cm fails at 0.46 s); fixed bodies take validation case 1's delta-SPH
-        doc["numerics"] = {"density_diffusion": study_cfg.get("fixed_density_diffusion", 0.0)}
+        # dx = 0.02: d1 = 2 cm fails at 0.46 s); config study.fixed_density_diffusion, where
+        # given, sets the fixed bodies' delta-SPH apart from the numerics set's
+        if "fixed_density_diffusion" in study_cfg:
+            doc["numerics"] = {"density_diffusion": study_cfg["fixed_density_diffusion"]}
     doc["bodies"] = [body]
     return doc
 

@@ -21,6 +21,10 @@ from sphtank.scenes import SceneError, load, merge, read_yaml
 # the packages whose code decides what a run writes: an edit there reruns the cases
 SOLVER_PACKAGES = ("scenes", "solver", "simulation", "output", "theory")
 SOLVER_MODULES = ("provenance.py",)
+# the numerics set of a profile that names none (config numerics_sets)
+DEFAULT_SET = "default"
+# a profile's keys that are not scene overrides
+PROFILE_KEYS = ("numerics_set", "paper_numerics_profile")
 
 
 def solver_hash(package: Path) -> str:
@@ -57,6 +61,8 @@ class Plan:
         self.profile = config["profile"]
         if self.profile not in config["profiles"]:
             raise ValueError(f"config profile = {self.profile!r}: must be one of {', '.join(config['profiles'])}")
+        self.numerics_set(self.profile)
+        self.paper_numerics_profile(self.profile)
         self.study = config.get("study")
         self.study_cases = study_cases.study_cases(self.study) if self.study else {}
         self.study_members = study_cases.study_members(self.study) if self.study else {}
@@ -64,16 +70,49 @@ class Plan:
         self.study_base_doc = read_yaml((self.root / self.study_base).read_text()) if self.study else None
         self.spread = config.get("spread") or {"replicas": {}, "cases": {}}
 
+    # ------------------------------------------------------------------ numerics
+    def numerics_set(self, profile: str) -> str:
+        """The name of the numerics set a profile runs (its `numerics_set`, default
+        DEFAULT_SET), checked against config numerics_sets."""
+        name = self.config["profiles"][profile].get("numerics_set", DEFAULT_SET)
+        sets = self.config.get("numerics_sets") or {DEFAULT_SET: {}}
+        if name not in sets:
+            raise ValueError(f"config profiles.{profile}.numerics_set = {name!r}: must be one of "
+                             f"{', '.join(sets)} (config numerics_sets)")
+        return name
+
+    def set_numerics(self, profile: str) -> dict:
+        """The `numerics` overrides of the profile's numerics set (on every case file)."""
+        return dict((self.config.get("numerics_sets") or {}).get(self.numerics_set(profile)) or {})
+
+    def profile_overrides(self, profile: str) -> dict:
+        """The profile's own scene overrides (its entry less PROFILE_KEYS)."""
+        return {k: v for k, v in self.config["profiles"][profile].items() if k not in PROFILE_KEYS}
+
+    def paper_numerics_profile(self, profile: str) -> str | None:
+        """The profile whose tables go beside this one's in tables/numerics_comparison (its
+        `paper_numerics_profile`), checked to be a profile; None where it names none."""
+        twin = self.config["profiles"][profile].get("paper_numerics_profile")
+        if twin is not None and twin not in self.config["profiles"]:
+            raise ValueError(f"config profiles.{profile}.paper_numerics_profile = {twin!r}: must be one of "
+                             f"{', '.join(self.config['profiles'])}")
+        return twin
+
+    def profile_numerics(self, profile: str) -> dict:
+        """The numerics a profile puts on a scene: its set's, then its own (the calibration's)."""
+        return merge(self.set_numerics(profile), self.profile_overrides(profile).get("numerics", {}))
+
     # ------------------------------------------------------------------ cases
     def case_overrides(self, profile: str, case: str) -> dict:
-        """Scene overrides of a case: the study's layout for a study case (an engine case's own
-        from config engine_cases), then the profile's."""
-        prof = self.config["profiles"][profile]
+        """Scene overrides of a case: the profile's numerics set, then the study's layout for a
+        study case (an engine case's own from config engine_cases), then the profile's."""
+        prof = self.profile_overrides(profile)
+        numerics = {"numerics": self.set_numerics(profile)}
         if case not in self.study_cases:
-            return merge(self.config["engine_cases"].get(case) or {}, prof)
+            return merge(merge(numerics, self.config["engine_cases"].get(case) or {}), prof)
         dx = prof.get("numerics", {}).get("dx")
         c = self.study_cases[case]
-        out = merge(study_cases.scene_overrides(c, self.study, self.study_base_doc, dx=dx), prof)
+        out = merge(merge(numerics, study_cases.scene_overrides(c, self.study, self.study_base_doc, dx=dx)), prof)
         if c.snapshots:
             out = merge(out, {"output": {"snapshot_times": list(
                 study_cases.snapshot_times(c, out["run"]["duration"], self.study))}})

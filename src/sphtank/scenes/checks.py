@@ -22,6 +22,12 @@ from sphtank.scenes import geometry
 from sphtank.scenes.errors import SceneError, SceneWarning
 from sphtank.theory.eos import sound_speed, tait_stiffness
 
+# (delta, h/dx, reset interval): Verlet's leapfrog density step with density diffusion at
+# least delta, a kernel wider than h/dx and an Euler reset rarer than every N steps was
+# measured unstable in still water (delta 0.1, h 2.5 dx, N 40; N 20, delta 0.05, h 2.0 dx
+# and the symplectic scheme held)
+VERLET_DIFFUSION_LIMIT = (0.1, 2.0, 20)
+
 
 def _represented(b: dict, doc: dict):
     """The outline a body's particles represent (numerics.body_particles): snapped to the
@@ -237,6 +243,15 @@ def _check_numerics(doc: dict, problems: list) -> None:
                       "measured unstable in still water (dx = 0.04 m: a fluid particle at 894 kg/m3 at 5.3 s; "
                       "with shifting 0.21 sqrt(g d) of spurious flow after 20 s, docs/performance.md); "
                       "'fourtakas' over mdbc holds", SceneWarning, stacklevel=3)
+    if (num["integrator"] == "verlet" and num["density_diffusion"] >= VERLET_DIFFUSION_LIMIT[0]
+            and num["h_over_dx"] > VERLET_DIFFUSION_LIMIT[1] and num["verlet_reset_every"] > VERLET_DIFFUSION_LIMIT[2]):
+        import warnings
+
+        warnings.warn(f"numerics.integrator = 'verlet' with density_diffusion = {num['density_diffusion']!r}, "
+                      f"h_over_dx = {num['h_over_dx']!r} and verlet_reset_every = {num['verlet_reset_every']!r}: "
+                      "measured unstable in still water (delta 0.1, h = 2.5 dx, a reset every 40 steps: a density "
+                      "checkerboard near the free surface stopped the run at 0.38 s; docs/method.md 7.5); "
+                      "integrator: symplectic, or verlet_reset_every: 20, holds", SceneWarning, stacklevel=3)
 
 
 def _derive_probes(doc: dict, derived: dict, problems: list) -> None:
