@@ -121,11 +121,11 @@ benchmark:
 # sphtank.benchmarks.numerics_sets): per profile, a list of resolutions, each with the sets
 # and tests it runs (all when left out).  At dx = 0.02 m one set's six tests take about
 # 40 min on 2 cores; at 0.01 m about eight times that, so the paper profile runs the paper's
-# numerics and the combined set there.
+# numerics and the default set there.
 benchmark_numerics:
   quick: [{dx: 0.02}]
-  paper: [{dx: 0.02}, {dx: 0.01, sets: [paper, combined]}]
-  smoke: [{dx: 0.04, sets: [paper, combined], metrics: [still_water]}]
+  paper: [{dx: 0.02}, {dx: 0.01, sets: [paper, default]}]
+  smoke: [{dx: 0.04, sets: [paper, default], metrics: [still_water]}]
 
 # Run-to-run spread (`snakemake --cores 2 spread`: tables/run_to_run_spread; conclusions.md sets
 # each verdict's margin against it).  Each case listed for the profile is rerun once per replica,

@@ -119,3 +119,24 @@ def test_the_decay_tests_gauges_stand_before_the_damping_zone_and_see_steady_wav
     arrival = sc.wavemaker.ramp_periods * wd.PERIOD + (max(xs) - sc.wavemaker.x) / cg
     assert arrival + wd.PERIOD <= wd.WINDOW[0] and sc.run.duration == wd.WINDOW[1]
     assert wd.main([]) == 2  # the usage, not a run
+
+
+def test_the_benchmarks_default_set_is_the_workflows():
+    """The set the benchmark measures as `default` is the one every profile runs
+    (config/config.yaml numerics_sets.default, over the paper's)."""
+    import yaml
+    from pathlib import Path
+
+    from sphtank.scenes import merge
+
+    config = yaml.safe_load((Path(__file__).resolve().parents[2] / "config" / "config.yaml").read_text())
+    assert ns.NUMERICS_SETS["default"] == merge(ns.PAPER, config["numerics_sets"]["default"])
+
+
+def test_the_config_schema_names_every_set():
+    import yaml
+    from pathlib import Path
+
+    schema = yaml.safe_load((Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml").read_text())
+    entry = schema["properties"]["benchmark_numerics"]["additionalProperties"]["items"]["properties"]["sets"]
+    assert entry["items"]["enum"] == list(ns.NUMERICS_SETS)

@@ -12,7 +12,9 @@ Sets (NUMERICS_SETS, overrides of a scene's `numerics`):
   along their outline;
 - ``fourtakas_wide``: Fourtakas' diffusion with h = 2.5 dx and alpha = 0.001;
 - ``combined``: Fourtakas' diffusion, shifting, modified DBC and outline bodies (Antuono's
-  diffusion over modified DBC is unstable in still water; docs/performance.md).
+  diffusion over modified DBC is unstable in still water; docs/performance.md);
+- ``default``: the workflow's default set (config numerics_sets.default): ``fourtakas_wide``
+  with the symplectic scheme and outline bodies.
 
 Tests (METRICS), each a raw-signal measure:
 - ``waves_H04``, ``waves_H08``: the empty tank (T = 1 s, d = 0.6 m, H = 0.04 and 0.08 m,
@@ -68,6 +70,9 @@ NUMERICS_SETS = {
     "fourtakas_mdbc": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_MDBC},
     "fourtakas_wide": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE},
     "combined": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_SHIFT, **_MDBC},
+    # the workflow's default (config/config.yaml numerics_sets.default; a test keeps them equal)
+    "default": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE, "integrator": "symplectic",
+                "body_particles": "outline"},
 }
 METRICS = ("waves_H04", "waves_H08", "still_water", "floating", "case1", "case2")
 T_WAVE, DEPTH, PADDLE_X = 1.0, 0.6, 0.2
