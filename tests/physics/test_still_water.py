@@ -27,7 +27,9 @@ def _run_still_water(out, numerics, duration, snapshot_times, length=None):
 
 
 def _workflow_numerics():
-    """The numerics the workflow adds to the still-water case (config.yaml engine_cases)."""
+    """The case's own numerics change in the workflow (config.yaml engine_cases: the
+    relaxation), without the numerics set the workflow also puts on it (the paper's
+    numerics, the case file's, are what this test holds to hydrostatics)."""
     import yaml
     from conftest import ROOT
 
@@ -37,7 +39,7 @@ def _workflow_numerics():
 
 @pytest.fixture(scope="module")
 def still_water(tmp_path_factory):
-    # the case's numerics as the workflow runs it: 4 s of relaxation before t = 0
+    # the case file's numerics with the workflow's relaxation: 4 s before t = 0
     # (config.yaml engine_cases), then 5 s; in a 3.5 m tank instead of the case's 7 m, for
     # half the particles (measured in 3.5 m: p +0.7 % at 0.1 m and +0.6 % at 0.3 m, peak
     # speed after 1 s 1.6 % of sqrt(g d), bottom-row phase 0.44; in 7 m +0.7 %, +1.0 %,
