@@ -132,6 +132,27 @@ def _load_holding_warnings(args):
     return scene, [str(w.message) for w in caught]
 
 
+def _hydrostatics_line(scene, k):
+    """A body's hydrostatics (scenes.hydrostatics) for `check`: displaced area and draft as
+    its particles represent it, and for a free body where it floats without lines or rig."""
+    from sphtank.scenes.hydrostatics import hydrostatics
+    from sphtank.scenes.lattice import represented_outline
+
+    b = scene.bodies[k]
+    v = represented_outline(scene, k)
+    mass = b.mass if b.mass is not None else 0.0
+    cog = b.center_of_gravity if b.center_of_gravity is not None else tuple(v.mean(axis=0))
+    h = hydrostatics(v, mass, cog, scene.water.depth, scene.fluid.reference_density)
+    line = f"displaced area {h.displaced_area:.5g} m2/m, draft {h.draft:.4f} m as represented"
+    if not b.is_free:
+        return line
+    if h.equilibrium_draft is None:
+        return line + "; heavier than the water it can displace: it sinks"
+    return (line + f"; floating free (no lines, no rig): draft {h.equilibrium_draft:.4f} m, heel "
+            f"{h.equilibrium_heel:+.4f} rad, G {h.equilibrium_heave:+.4f} m from where it is set, "
+            f"GM {h.metacentric_height:.4f} m" + (" (negative: unstable upright)" if h.metacentric_height < 0 else ""))
+
+
 def _wave_line(wm, depth: float, dx: float) -> str:
     """The target wave by linear theory (method.md 8.1-8.4) against the particle spacing."""
     from sphtank.theory import linear_waves as lw
@@ -213,13 +234,14 @@ def cmd_check(args):
     wm = scene.wavemaker
     if wm is not None and wm.motion_file is None and wm.wave_period:
         print("  " + _wave_line(wm, scene.water.depth, scene.numerics.dx))
-    for b in scene.bodies:
+    for k, b in enumerate(scene.bodies):
         if b.is_free:
             print(f"  body {b.name}: free in {', '.join(b.dofs) or 'nothing'}; mass {b.mass:.4g} kg/m, "
                   f"inertia {b.inertia:.4g} kg m2/m, centre of gravity ({b.center_of_gravity[0]:.4f}, "
                   f"{b.center_of_gravity[1]:.4f}) m (moved {b.shift[0]:+.4f}, {b.shift[1]:+.4f} m onto the lattice)")
         else:
             print(f"  body {b.name}: fixed")
+        print("    " + _hydrostatics_line(scene, k))
     for ml in scene.moorings:
         print(f"  line {ml.name} ({ml.body}): fairlead ({ml.fairlead[0]:.4f}, {ml.fairlead[1]:.4f}) m, anchor "
               f"({ml.anchor[0]:.4f}, {ml.anchor[1]:.4f}) m, length {ml.initial_length:.4f} m, "

@@ -58,3 +58,36 @@ def test_outline_layers_of_a_polygon_follow_its_faces():
         d = geometry.distance(tri, x, y)
         assert geometry.contains(tri, x, y).all()
         assert np.all(np.isclose(d, 0.01, atol=1e-9) | np.isclose(d, 0.03, atol=1e-9))
+
+
+# the laboratory section with rounded bilges (beam 0.40 m, depth 0.256 m, bilge radius
+# 0.0512 m): its published submerged area at 0.20 m of draft is 0.078875 m2 per m
+SECTION = {"name": "section", "shape": "rectangle", "width": 0.4, "height": 0.256, "corner_radius": 0.0512,
+           "rounded_corners": ["bottom_left", "bottom_right"]}
+
+
+def test_a_rounded_rectangle_has_the_area_and_draft_of_its_arcs():
+    v = geometry.outline({**SECTION, "center": (1.0, 0.4 + 0.128)})
+    area, (cx, cy) = geometry.area_centroid(v)
+    exact = 0.4 * 0.256 - 2 * (1 - np.pi / 4) * 0.0512**2
+    assert area == pytest.approx(exact, rel=2e-4)  # 16 chords a quarter circle: 0.0065 % short
+    assert geometry.submerged(v, 0.6)[0] == pytest.approx(0.078875, rel=2e-4)
+    assert geometry.is_simple(v) and cx == pytest.approx(1.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("dx", [0.02, 0.01])
+def test_outline_layers_round_a_bilge_with_the_spacing_of_the_sides(dx):
+    v = geometry.outline({**SECTION, "center": (1.0, 0.528)})
+    x, y = outline_layers(v, dx, 4)
+    assert np.all(geometry.contains(v, x, y))
+    near = np.hypot(x[:, None] - x[None, :], y[:, None] - y[None, :])
+    np.fill_diagonal(near, np.inf)
+    first = np.abs(geometry.distance(v, x, y) - 0.5 * dx) < 0.1 * dx  # the outer layer
+    spacing = near[np.ix_(first, first)].min(axis=1)
+    assert spacing.min() > 0.9 * dx and spacing.max() < 1.1 * dx
+    assert near.min() > 0.6 * dx  # the inner layers fold over bilges of radius < their depth
+
+
+def test_a_corner_radius_over_half_the_shorter_side_is_refused(load_case):
+    with pytest.raises(scenes.SceneError, match=r"corner_radius = 0.2: must be at most half the shorter side"):
+        scenes.replace(load_case("fixed_box"), bodies=[{**SECTION, "center": [2.5, 0.6], "corner_radius": 0.2}])

@@ -195,3 +195,14 @@ def test_runs_is_ignored_by_git():
     if out.returncode == 128:
         pytest.skip("not a git checkout")
     assert out.returncode == 0
+
+
+# ----------------------------------------------------------------------------- check: a body's hydrostatics
+def test_check_prints_where_a_free_body_floats(capsys):
+    """Case 2's box (0.4 m x 0.16 m, 42 kg/m) is held under water by its lines; free, it would
+    float at 42 / (1000 x 0.4) = 0.105 m of draft, GM = T/2 - KG + B^2 / (12 T), KG = 0.08 m."""
+    assert cli.main(["check", str(CASES / "peng2013.yaml"), "--set", "numerics.dx=0.04", "--threads", "1"]) == 0
+    out = capsys.readouterr().out
+    line = next(s for s in out.splitlines() if "displaced area" in s)
+    assert "displaced area 0.064 m2/m" in line and "draft 0.1050 m" in line
+    assert f"GM {0.0525 - 0.08 + 0.4**2 / (12 * 0.105):.4f} m" in line

@@ -48,7 +48,7 @@ class TimeSeriesWriter:
                 self._bxc[k_], self._byc[k_] = rb.q0[s_, 0], rb.q0[s_, 1]
         self._bx0, self._by0 = self._bxc.copy(), self._byc.copy()
         self.rows = {k: [] for k in ("time", "step", "dt", "elevation", "pressure", "coverage", "loads",
-                                     "motion", "velocity", "tension",
+                                     "motion", "velocity", "tension", "rig",
                                      "mass", "ke", "pe", "dev", "vmax", "n_fluid", "x_min", "x_max", "y_max",
                                      "paddle", "absorption")}
         self.attrs = dict(attrs or {})
@@ -87,6 +87,11 @@ class TimeSeriesWriter:
         r["motion"].append(motion)
         r["velocity"].append(velocity)
         r["tension"].append(rb.tension.copy() if rb is not None else np.zeros(0))
+        rig = np.full((nb, 3), np.nan)
+        if rb is not None and rb.has_rig:
+            for s_, k_ in enumerate(rb.members):
+                rig[k_] = rb.rig_load[s_]
+        r["rig"].append(rig)
         r["mass"].append(mass)
         r["ke"].append(ke)
         r["pe"].append(pe)
@@ -107,7 +112,8 @@ class TimeSeriesWriter:
     def load_state(self, st):
         n = len(st["time"])
         # a checkpoint written before a diagnostic existed resumes with NaN for its rows so far
-        blank = {"paddle": (np.nan,) * 2, "absorption": (np.nan,) * 3}
+        blank = {"paddle": (np.nan,) * 2, "absorption": (np.nan,) * 3,
+                 "rig": np.full((len(self.bodies), 3), np.nan)}
         self.rows = {k: list(st[k]) if k in st else [blank.get(k, np.nan)] * n for k in self.rows}
 
     def dataset(self) -> xr.Dataset:
@@ -137,6 +143,15 @@ class TimeSeriesWriter:
                                                      ("heave_velocity", "m s-1", "vertical velocity of the centre of gravity"),
                                                      ("roll_velocity", "rad s-1", "roll rate, anticlockwise positive"))):
                 body_vars[name] = (("time", "body"), velocity[:, :, c], {"units": units, "long_name": what})
+        if any(b.rig for b in self.bodies):
+            rig = np.array(r["rig"]).reshape(nt, len(self.bodies), 3)
+            for c, (name, units, what) in enumerate((
+                    ("rig_force_x", "N m-1", "horizontal force of the body's rig (its sway spring and damper)"),
+                    ("rig_force_y", "N m-1", "vertical force of the body's rig (its heave spring and damper)"),
+                    ("rig_moment", "N", "moment of the body's rig about its centre of gravity, anticlockwise "
+                                        "positive (N m per m; method.md 6.10)"))):
+                body_vars[name] = (("time", "body"), rig[:, :, c], {"units": units, "long_name": what
+                                                                     + " (NaN for a body without a rig)"})
         lines = self.model.scene.moorings
         if lines:
             body_vars["line_tension"] = (("time", "line"), np.array(r["tension"]).reshape(nt, len(lines)),

@@ -212,6 +212,11 @@ def _derive_bodies(doc: dict, problems: list) -> dict:
         for ml in derived["moorings"]:
             if ml.get("body") == b["name"] and "fairlead" in ml:
                 ml["fairlead"] = [ml["fairlead"][0] + b["shift"][0], ml["fairlead"][1] + b["shift"][1]]
+        rig = b.get("rig") or {}
+        if rig and b.get("motion") != "free":
+            problems.append(f"{key}.rig: only for a free body (this one is fixed); set motion: free")
+        if rig.get("point") is not None:
+            b["rig"] = {**rig, "point": [rig["point"][0] + b["shift"][0], rig["point"][1] + b["shift"][1]]}
     return derived
 
 
@@ -413,7 +418,15 @@ def _check_body_shape(b: dict, key: str, problems: list) -> bool:
             return False
         if "vertices" in b:
             problems.append(f"{key}.vertices: only for shape = polygon (this body is a rectangle)")
+        r = b.get("corner_radius", 0.0) or 0.0
+        if r > 0.5 * min(b["width"], b["height"]):
+            problems.append(f"{key}.corner_radius = {r!r}: must be at most half the shorter side "
+                            f"({0.5 * min(b['width'], b['height'])!r} m)")
+            return False
         return True
+    for k in ("corner_radius", "rounded_corners"):
+        if k in b:
+            problems.append(f"{key}.{k}: only for shape = rectangle (a polygon's corners are its vertices)")
     if "vertices" not in b:
         problems.append(f"{key}: missing vertices; a polygon needs at least three (x, y) vertices")
         return False

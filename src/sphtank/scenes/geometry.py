@@ -13,6 +13,31 @@ def rectangle(center, width, height) -> np.ndarray:
     return np.array([[cx - hw, cy - hh], [cx + hw, cy - hh], [cx + hw, cy + hh], [cx - hw, cy + hh]])
 
 
+# a rectangle's corners, anticlockwise from the lower left (the order of rectangle())
+CORNERS = ("bottom_left", "bottom_right", "top_right", "top_left")
+ARC_CHORDS = 16  # chords of a rounded corner's quarter circle (area short by 0.2 % of r^2)
+
+
+def rounded(v: np.ndarray, radius: float, corners=CORNERS) -> np.ndarray:
+    """The rectangle v (rectangle()'s four corners) with the named corners rounded: each a
+    quarter circle of the radius (m) tangent to both sides, ARC_CHORDS chords, anticlockwise."""
+    if radius <= 0.0:
+        return v
+    out = []
+    for i, name in enumerate(CORNERS):
+        p = v[i]
+        if name not in corners:
+            out.append(p)
+            continue
+        u_in = (p - v[i - 1]) / np.hypot(*(p - v[i - 1]))
+        u_out = (v[(i + 1) % 4] - p) / np.hypot(*(v[(i + 1) % 4] - p))
+        centre = p - radius * u_in + radius * u_out
+        a0 = np.arctan2(-u_out[1], -u_out[0])
+        a = a0 + 0.5 * np.pi * np.arange(ARC_CHORDS + 1) / ARC_CHORDS
+        out.extend(np.column_stack([centre[0] + radius * np.cos(a), centre[1] + radius * np.sin(a)]))
+    return np.array(out)
+
+
 def represented_size(size: float, dx: float) -> int:
     """The cells a rectangle's side is represented by: round(size / dx), at least 3."""
     return max(3, int(np.floor(size / dx + 0.5 + 1e-9)))
@@ -26,17 +51,19 @@ def outline(body: dict, dx: float | None = None, origin=(0.0, 0.0)) -> np.ndarra
     """Absolute vertices of a body given as in a scene (keys shape, center, width, height,
     vertices).  With dx, a rectangle is the one its particles represent: round(width/dx)
     by round(height/dx) cells of the fluid lattice whose cell faces are at origin + k dx,
-    placed nearest the given centre (within dx/2); a polygon is always as given."""
+    placed nearest the given centre (within dx/2); a polygon is always as given.  A
+    rectangle's corner_radius rounds its rounded_corners (default all four; rounded())."""
     cx, cy = body["center"]
     if body.get("shape", "rectangle") == "polygon":
         return np.asarray(body["vertices"], dtype=float) + np.array([cx, cy])
     w, h = body["width"], body["height"]
+    radius, corners = body.get("corner_radius") or 0.0, body.get("rounded_corners") or CORNERS
     if dx is None:
-        return rectangle((cx, cy), w, h)
+        return rounded(rectangle((cx, cy), w, h), radius, corners)
     nx, ny = represented_size(w, dx), represented_size(h, dx)
     x0 = _snap(cx - 0.5 * nx * dx, origin[0], dx)
     y0 = _snap(cy - 0.5 * ny * dx, origin[1], dx)
-    return rectangle((x0 + 0.5 * nx * dx, y0 + 0.5 * ny * dx), nx * dx, ny * dx)
+    return rounded(rectangle((x0 + 0.5 * nx * dx, y0 + 0.5 * ny * dx), nx * dx, ny * dx), radius, corners)
 
 
 def signed_area(v: np.ndarray) -> float:
@@ -167,5 +194,5 @@ def is_simple(v: np.ndarray) -> bool:
     return True
 
 
-__all__ = ["rectangle", "represented_size", "outline", "signed_area", "area_centroid", "polar_moment",
+__all__ = ["rectangle", "rounded", "CORNERS", "represented_size", "outline", "signed_area", "area_centroid", "polar_moment",
            "clip_below", "submerged", "contains", "distance", "is_simple"]

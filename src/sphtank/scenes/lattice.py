@@ -150,16 +150,34 @@ def body_particles(scene: Scene, index: int):
                 ghost_dx=2.0 * (cx - x), ghost_dy=2.0 * (cy - y))
 
 
+# an outline's vertex turning by more than this (rad) is a corner: the particles of a
+# layer are spaced along each run of edges between corners (a rounded corner's chords
+# turn by 0.1 rad and are one run with the sides they join)
+SHARP_TURN = 0.35
+
+
 def outline_layers(v, dx, layers):
     """Points on the polygon v moved (k + 1/2) dx inwards, k = 0 .. layers - 1 (each vertex
-    along its corner's bisector by the mitre length), each edge of each moved polygon cut
-    into floor(length/dx + 1/2) equal pieces (at least one), a point at the start of each:
-    spacing within 10 % of dx along edges of 4.5 dx or more.  Returns x, y (m)."""
+    along its corner's bisector by the mitre length), each run of edges between corners
+    (SHARP_TURN) of each moved polygon cut into floor(length/dx + 1/2) equal pieces by arc
+    length (at least one), a point at the start of each: spacing within 10 % of dx along
+    runs of 4.5 dx or more.  A point of a moved polygon that lies nearer the outline than
+    its layer's depth less dx/4 (a rounded corner of radius below the depth, folded over),
+    or within dx/2 of an earlier point of its layer (where the fold's two sides meet), is
+    left out.  Returns x, y (m)."""
     v = np.asarray(v, dtype=float)
     if geometry.signed_area(v) < 0.0:
         v = v[::-1]
     xs, ys = [], []
     n = len(v)
+    turn = np.empty(n)
+    for i in range(n):
+        e_in, e_out = v[i] - v[i - 1], v[(i + 1) % n] - v[i]
+        turn[i] = abs(math.atan2(e_in[0] * e_out[1] - e_in[1] * e_out[0], float(e_in @ e_out)))
+    corners = np.flatnonzero(turn > SHARP_TURN)
+    if corners.size == 0:
+        corners = np.array([0])
+    smooth = corners.size < n
     for k in range(layers):
         d = (k + 0.5) * dx
         moved = np.empty_like(v)
@@ -169,12 +187,32 @@ def outline_layers(v, dx, layers):
             n_in = np.array([-e_in[1], e_in[0]]) / np.hypot(*e_in)  # inward for an anticlockwise polygon
             n_out = np.array([-e_out[1], e_out[0]]) / np.hypot(*e_out)
             moved[i] = v[i] + d * (n_in + n_out) / (1.0 + float(n_in @ n_out))
-        for i in range(n):
-            a, b = moved[i], moved[(i + 1) % n]
-            pieces = max(1, int(math.floor(float(np.hypot(*(b - a))) / dx + 0.5 + 1e-9)))
-            t = np.arange(pieces) / pieces
-            xs.append(a[0] + t * (b[0] - a[0]))
-            ys.append(a[1] + t * (b[1] - a[1]))
+        if not smooth:  # every vertex a corner: each edge its own run
+            for i in range(n):
+                a, b = moved[i], moved[(i + 1) % n]
+                pieces = max(1, int(math.floor(float(np.hypot(*(b - a))) / dx + 0.5 + 1e-9)))
+                t = np.arange(pieces) / pieces
+                xs.append(a[0] + t * (b[0] - a[0]))
+                ys.append(a[1] + t * (b[1] - a[1]))
+            continue
+        lx, ly = [], []
+        for c, start in enumerate(corners):
+            end = corners[(c + 1) % corners.size]
+            stop = end if end > start else end + n
+            run = moved[np.arange(start, stop + 1) % n]
+            seg = np.hypot(*np.diff(run, axis=0).T)
+            s_at = np.concatenate([[0.0], np.cumsum(seg)])
+            pieces = max(1, int(math.floor(float(s_at[-1]) / dx + 0.5 + 1e-9)))
+            s_want = s_at[-1] * np.arange(pieces) / pieces
+            lx.append(np.interp(s_want, s_at, run[:, 0]))
+            ly.append(np.interp(s_want, s_at, run[:, 1]))
+        x, y = np.concatenate(lx), np.concatenate(ly)
+        keep = geometry.distance(v, x, y) > d - 0.25 * dx
+        x, y = x[keep], y[keep]
+        close = np.hypot(x[:, None] - x[None, :], y[:, None] - y[None, :]) < 0.5 * dx
+        first = ~np.any(np.tril(close, -1), axis=1)  # no earlier point of the layer within dx/2
+        xs.append(x[first])
+        ys.append(y[first])
     return np.concatenate(xs), np.concatenate(ys)
 
 

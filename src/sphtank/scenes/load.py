@@ -173,6 +173,8 @@ class Body:
     width: float | None = None  # rectangle: m
     height: float | None = None  # rectangle: m
     vertices: tuple | None = None  # polygon: ((x, y), ...) relative to center, m
+    corner_radius: float = 0.0  # rectangle: m, the radius of its rounded corners (0: sharp)
+    rounded_corners: tuple = ("bottom_left", "bottom_right", "top_right", "top_left")  # which corners
     motion: str = "fixed"  # fixed | free
     dofs: tuple = ("sway", "heave", "roll")  # free body: the degrees of freedom that move
     mass: float | None = None  # kg per m width (filled from density when that is given)
@@ -180,6 +182,17 @@ class Body:
     center_of_gravity: tuple | None = None  # (x, y), m (filled: centroid of the outline)
     density: float | None = None  # kg/m3, homogeneous body
     shift: tuple = (0.0, 0.0)  # m: a free body's move onto the fluid lattice (<= dx/2), CoG and fairleads included
+    rig: dict = field(default_factory=dict)  # free body: springs, dampers, extra mass per dof (schema)
+
+    def rig_constants(self):
+        """(point (x, y) m, stiffness (sway, heave, roll), damping (sway, heave, roll), extra
+        mass (sway, heave, roll)) of the body's rig; zeros where it has none."""
+        rig = self.rig or {}
+        point = tuple(rig.get("point") or self.center_of_gravity)
+        k = tuple(float((rig.get(d) or {}).get("stiffness", 0.0)) for d in ("sway", "heave", "roll"))
+        c = tuple(float((rig.get(d) or {}).get("damping", 0.0)) for d in ("sway", "heave", "roll"))
+        e = tuple(float((rig.get("extra_mass") or {}).get(d, 0.0)) for d in ("sway", "heave", "roll"))
+        return point, k, c, e
 
     def outline(self, dx: float | None = None, origin=(0.0, 0.0)):
         """Absolute vertices (n, 2), m; with dx (and the fluid lattice's origin) the
@@ -187,7 +200,8 @@ class Body:
         from sphtank.scenes.geometry import outline
 
         return outline({"shape": self.shape, "center": self.center, "width": self.width,
-                        "height": self.height, "vertices": self.vertices}, dx, origin)
+                        "height": self.height, "vertices": self.vertices, "corner_radius": self.corner_radius,
+                        "rounded_corners": self.rounded_corners}, dx, origin)
 
     @property
     def bounds(self):
@@ -423,6 +437,8 @@ def _body(b: dict) -> Body:
     if b.get("vertices") is not None:
         b["vertices"] = tuple(tuple(v) for v in b["vertices"])
     b["dofs"] = tuple(b.get("dofs", ()))
+    if b.get("rounded_corners") is not None:
+        b["rounded_corners"] = tuple(b["rounded_corners"])
     return Body(**b)
 
 

@@ -228,6 +228,15 @@ properties:
                  description: "(x, y), m: the rectangle's centre, or the origin of a polygon's vertices"}
         width: {type: number, exclusiveMinimum: 0, description: "rectangle: length along x, m"}
         height: {type: number, exclusiveMinimum: 0, description: "rectangle: height along y, m"}
+        corner_radius: {type: number, minimum: 0, default: 0.0,
+                        description: "rectangle: radius of its rounded corners, m (0: sharp; at most half the shorter side)"}
+        rounded_corners:
+          type: array
+          items: {enum: [bottom_left, bottom_right, top_right, top_left]}
+          uniqueItems: true
+          minItems: 1
+          default: [bottom_left, bottom_right, top_right, top_left]
+          description: "rectangle: the corners corner_radius rounds (e.g. [bottom_left, bottom_right]: a section's bilges)"
         vertices:
           type: array
           minItems: 3
@@ -248,6 +257,46 @@ properties:
                   description: "moment of inertia about the centre of gravity per unit width, kg m2/m (with mass)"}
         center_of_gravity: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
                             description: "(x, y), m; default: the centroid of the outline"}
+        rig:
+          type: object
+          additionalProperties: false
+          default: {}
+          description: >-
+            free body: a laboratory rig's linear springs and dampers on its degrees of freedom,
+            neutral where the scene sets the body (method.md 6.10): sway F = -k (x_P - x_P0) - c u_P
+            and heave F = -k (y_P - y_P0) - c w_P at the rig's point P, roll M = -k theta - c Omega;
+            per m of width
+          properties:
+            point: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+                    description: "(x, y) where the sway and heave springs act, m; default: the centre of gravity"}
+            sway:
+              type: object
+              additionalProperties: false
+              properties:
+                stiffness: {type: number, minimum: 0, default: 0.0, description: "N/m per m of width"}
+                damping: {type: number, minimum: 0, default: 0.0, description: "N s/m per m of width"}
+            heave:
+              type: object
+              additionalProperties: false
+              properties:
+                stiffness: {type: number, minimum: 0, default: 0.0, description: "N/m per m of width"}
+                damping: {type: number, minimum: 0, default: 0.0, description: "N s/m per m of width"}
+            roll:
+              type: object
+              additionalProperties: false
+              properties:
+                stiffness: {type: number, minimum: 0, default: 0.0, description: "N m/rad per m of width"}
+                damping: {type: number, minimum: 0, default: 0.0, description: "N m s/rad per m of width"}
+            extra_mass:
+              type: object
+              additionalProperties: false
+              description: >-
+                inertia that moves with one degree of freedom only (a carriage on rails): kg/m for
+                sway and heave, kg m2/m for roll; it adds no weight
+              properties:
+                sway: {type: number, minimum: 0, default: 0.0}
+                heave: {type: number, minimum: 0, default: 0.0}
+                roll: {type: number, minimum: 0, default: 0.0}
   moorings:
     type: array
     default: []

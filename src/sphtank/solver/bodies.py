@@ -4,6 +4,7 @@ The state of each free body is q = (X_G, Y_G, theta) and its rate v = (U, W, Ome
 centre of gravity (m), roll angle (rad, anticlockwise positive) and their rates.  Each
 step the load of the body's particles (6.1-6.2), its weight and the line tensions give
     M dV/dt = F + M g + F_moor,   I_G dOmega/dt = M_G + M_moor        (6.3)
+(with a rig, its loads join the lines' and its extra mass the mass of its dof, 6.10)
 and the body is advanced by the same scheme as the fluid (the update formulas of
 integrator.py, applied to q and v), then its particles are placed by exact rotation
 about the centre of gravity (6.4-6.5).  Locked degrees of freedom keep zero rate.
@@ -18,7 +19,8 @@ import math
 
 import numpy as np
 
-from sphtank.solver.kernels.body import body_accelerations, line_loads, moving_body_loads, place_body_particles
+from sphtank.solver.kernels.body import (body_accelerations, line_loads, moving_body_loads, place_body_particles,
+                                         rig_loads)
 from sphtank.solver.kinds import BODY
 
 DOF_NAMES = ("sway", "heave", "roll")
@@ -61,10 +63,23 @@ class RigidBodies:
         self.line_l0 = np.array([ml.initial_length for ml in lines], dtype=float)
         self.tension = np.zeros(len(lines))
         self.has_lines = len(lines) > 0
-        self._line_loads = np.zeros((nb, 3))  # (Fx, Fy, M about G) of the lines on each body
+        self._line_loads = np.zeros((nb, 3))  # (Fx, Fy, M about G) of the lines and rigs on each body
+        # rigs (6.10): springs and dampers per dof at a point in body axes, extra mass per dof
+        rigs = [scene.bodies[k].rig_constants() for k in self.members]
+        self.rig_local = np.array([r[0] for r in rigs], dtype=float).reshape(nb, 2) - self.q0[:, :2]
+        self.rig_k = np.array([r[1] for r in rigs], dtype=float).reshape(nb, 3)
+        self.rig_c = np.array([r[2] for r in rigs], dtype=float).reshape(nb, 3)
+        self.has_rig = bool(np.any(self.rig_k) or np.any(self.rig_c))
+        self.rig_load = np.zeros((nb, 3))  # the rig's (Fx, Fy, M about G) on each body
+        extra = np.array([r[3] for r in rigs], dtype=float).reshape(nb, 3)
+        self.dof_mass = np.column_stack([self.mass + extra[:, 0], self.mass + extra[:, 1],
+                                         self.inertia + extra[:, 2]]).reshape(nb, 3)
         # the stiffest line limits the step: dt <= 0.1 sqrt(M / k) per body
         self.dt_limit = math.inf
         for s in range(nb):
+            for d in range(3):  # a rig's spring: the same bound on its dof's own mass
+                if self.rig_k[s, d] > 0 and self.free[s, d]:
+                    self.dt_limit = min(self.dt_limit, 0.1 * math.sqrt(self.dof_mass[s, d] / self.rig_k[s, d]))
             k_sum = self.line_k[self.line_body == s].sum()
             if k_sum > 0:
                 self.dt_limit = min(self.dt_limit, 0.1 * math.sqrt(self.mass[s] / k_sum))
@@ -91,11 +106,17 @@ class RigidBodies:
         self.slot = slots[keep]
 
     def line_forces(self):
-        """Tension of each line (into self.tension) and the resulting (Fx, Fy, M about G)
-        on each body (kernels.body.line_loads; mooring.tension is the same law over arrays)."""
+        """Tension of each line (into self.tension), the rigs' loads (into self.rig_load), and
+        their (Fx, Fy, M about G) on each body (kernels.body.line_loads and rig_loads;
+        mooring.tension is the lines' law over arrays)."""
         if self.has_lines:
             line_loads(self.q, self.v, self.line_body, self.line_local, self.line_anchor, self.line_l0,
                        self.line_t0, self.line_k, self.line_c, self.tension, self._line_loads)
+        if self.has_rig:
+            if not self.has_lines:
+                self._line_loads[:, :] = 0.0
+            rig_loads(self.q, self.v, self.q0, self.rig_local, self.rig_k, self.rig_c, self.rig_load)
+            self._line_loads += self.rig_load
         return self._line_loads
 
     # ------------------------------------------------------------ dynamics
@@ -104,7 +125,12 @@ class RigidBodies:
         kernels and no array made, once per rate evaluation."""
         p = m.particles
         moving_body_loads(self.index, self.slot, p.x, p.y, m.ax, m.ay, p.mass, self.q, self.loads)
-        body_accelerations(self.loads, self.line_forces(), self.mass, self.inertia, self.gravity,
+        self.accelerations_from_loads()
+
+    def accelerations_from_loads(self):
+        """The accelerations (6.3) from the particles' loads in self.loads, the weight, the
+        lines and the rigs."""
+        body_accelerations(self.loads, self.line_forces(), self.mass, self.dof_mass, self.gravity,
                            self.free, self.acc)
 
     def save(self):
@@ -154,7 +180,7 @@ class RigidBodies:
         return None
 
     # ------------------------------------------------------------ checkpoints
-    STATE = ("q", "v", "q_o", "v_o", "v_previous", "acc", "loads", "tension")
+    STATE = ("q", "v", "q_o", "v_o", "v_previous", "acc", "loads", "tension", "rig_load")
 
     def state(self):
         return {k: getattr(self, k).copy() for k in self.STATE}

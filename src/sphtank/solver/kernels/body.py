@@ -97,10 +97,34 @@ def line_loads(q, v, line_body, line_local, line_anchor, line_l0, line_t0, line_
 
 
 @njit(cache=True)
-def body_accelerations(loads, lines, mass, inertia, gravity, free, acc):
-    """dV/dt = (F + F_moor) / M + g, dOmega/dt = (M_G + M_moor) / I_G (6.3), zero for the
-    locked degrees of freedom (free[s, d] = 0)."""
+def rig_loads(q, v, q0, rig_local, rig_k, rig_c, out):
+    """A rig's loads on each body (docs/method.md 6.10): its point P, rig_local[s] from G at
+    the start, at R_G + Rot(theta) rig_local moving at V + Omega x (r_P - R_G); sway
+    F_x = -k_x (x_P - x_P0) - c_x u_P, heave F_y = -k_y (y_P - y_P0) - c_y w_P, roll
+    M = -k_r theta - c_r Omega plus (r_P - R_G) x F.  out[s] = (Fx, Fy, M about G)."""
+    for s in range(q.shape[0]):
+        c = math.cos(q[s, 2])
+        sn = math.sin(q[s, 2])
+        rx = c * rig_local[s, 0] - sn * rig_local[s, 1]
+        ry = sn * rig_local[s, 0] + c * rig_local[s, 1]
+        cr = math.cos(q0[s, 2])
+        sr = math.sin(q0[s, 2])
+        x0 = q0[s, 0] + cr * rig_local[s, 0] - sr * rig_local[s, 1]
+        y0 = q0[s, 1] + sr * rig_local[s, 0] + cr * rig_local[s, 1]
+        fx = -rig_k[s, 0] * (q[s, 0] + rx - x0) - rig_c[s, 0] * (v[s, 0] - v[s, 2] * ry)
+        fy = -rig_k[s, 1] * (q[s, 1] + ry - y0) - rig_c[s, 1] * (v[s, 1] + v[s, 2] * rx)
+        out[s, 0] = fx
+        out[s, 1] = fy
+        out[s, 2] = -rig_k[s, 2] * (q[s, 2] - q0[s, 2]) - rig_c[s, 2] * v[s, 2] + rx * fy - ry * fx
+
+
+@njit(cache=True)
+def body_accelerations(loads, lines, mass, dof_mass, gravity, free, acc):
+    """dV/dt = (F + F_moor) / M_d - g M / M_d, dOmega/dt = (M_G + M_moor) / I_d (6.3, 6.10),
+    with M_d = dof_mass[s, d] the mass that moves with dof d (M, or M and a rig's extra mass;
+    I_G and its extra for roll) and M the body's, whose weight it is; zero for the locked
+    degrees of freedom (free[s, d] = 0)."""
     for s in range(loads.shape[0]):
-        acc[s, 0] = (loads[s, 0] + lines[s, 0]) / mass[s] * free[s, 0]
-        acc[s, 1] = ((loads[s, 1] + lines[s, 1]) / mass[s] - gravity) * free[s, 1]
-        acc[s, 2] = (loads[s, 2] + lines[s, 2]) / inertia[s] * free[s, 2]
+        acc[s, 0] = (loads[s, 0] + lines[s, 0]) / dof_mass[s, 0] * free[s, 0]
+        acc[s, 1] = ((loads[s, 1] + lines[s, 1]) / dof_mass[s, 1] - gravity * (mass[s] / dof_mass[s, 1])) * free[s, 1]
+        acc[s, 2] = (loads[s, 2] + lines[s, 2]) / dof_mass[s, 2] * free[s, 2]
