@@ -228,15 +228,14 @@ properties:
                  description: "(x, y), m: the rectangle's centre, or the origin of a polygon's vertices"}
         width: {type: number, exclusiveMinimum: 0, description: "rectangle: length along x, m"}
         height: {type: number, exclusiveMinimum: 0, description: "rectangle: height along y, m"}
-        corner_radius: {type: number, minimum: 0, default: 0.0,
-                        description: "rectangle: radius of its rounded corners, m (0: sharp; at most half the shorter side)"}
+        corner_radius: {type: number, minimum: 0,
+                        description: "rectangle: radius of its rounded corners, m (absent or 0: sharp; at most half the shorter side)"}
         rounded_corners:
           type: array
           items: {enum: [bottom_left, bottom_right, top_right, top_left]}
           uniqueItems: true
           minItems: 1
-          default: [bottom_left, bottom_right, top_right, top_left]
-          description: "rectangle: the corners corner_radius rounds (e.g. [bottom_left, bottom_right]: a section's bilges)"
+          description: "rectangle: the corners corner_radius rounds (absent: all four; [bottom_left, bottom_right]: a section's bilges)"
         vertices:
           type: array
           minItems: 3
@@ -260,7 +259,6 @@ properties:
         rig:
           type: object
           additionalProperties: false
-          default: {}
           description: >-
             free body: a laboratory rig's linear springs and dampers on its degrees of freedom,
             neutral where the scene sets the body (method.md 6.10): sway F = -k (x_P - x_P0) - c u_P
