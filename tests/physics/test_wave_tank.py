@@ -40,7 +40,7 @@ def piston(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def flap(tmp_path_factory):
-    return _run(tmp_path_factory, "flap", wavemaker={"type": "flap", "hinge_height": 0.0}, **SHORT_TANK)
+    return _run(tmp_path_factory, "flap", wavemaker={"type": "flap", "hinge_height": 0.0, "second_order": False}, **SHORT_TANK)
 
 
 @pytest.fixture(scope="module")

@@ -137,6 +137,10 @@ def _check_wavemaker(doc: dict, problems: list) -> None:
                 problems.append(f"wavemaker.absorption.gauge_width = {ab.get('gauge_width')!r}: the gauge would "
                                 f"reach behind the paddle face; must be <= 2 gauge_offset = "
                                 f"{2 * ab.get('gauge_offset', 0.0):.4g}")
+        if wm.get("type", "piston") != "flap" and "stroke_height" in wm:
+            problems.append("wavemaker.stroke_height: only for a flap (a piston's stroke is the same at every height)")
+        if wm.get("type") == "flap" and "stroke_height" in wm and "stroke" not in wm:
+            problems.append("wavemaker.stroke_height: needs wavemaker.stroke (the stroke given at that height)")
         if wm.get("type") == "flap" and wm.get("hinge_height", 0.0) >= doc["water"]["depth"]:
             problems.append(f"wavemaker.hinge_height = {wm['hinge_height']!r}: must be below the still "
                             f"water level (< water.depth = {doc['water']['depth']!r})")
@@ -366,6 +370,8 @@ def _paddle_stroke(wm: dict, depth: float) -> tuple[float, str]:
     from sphtank.theory import linear_waves
 
     if "stroke" in wm:
+        if wm.get("type", "piston") == "flap" and "stroke_height" in wm:  # the stroke at the SWL
+            return float(wm["stroke"]) * (depth - wm.get("hinge_height", 0.0)) / wm["stroke_height"], "stroke"
         return float(wm["stroke"]), "stroke"
     H, T = wm.get("wave_height"), wm.get("wave_period")
     if "motion_file" in wm or not H or not T or H <= 0 or T <= 0:

@@ -156,6 +156,8 @@ class Wavemaker:
     phase: float  # rad
     absorption: dict | None = None  # active absorption settings (schema: wavemaker.absorption)
     periods: float | None = None  # finite wave train: periods before the ramp-down
+    ramp_shape: str = "smoothstep"  # smoothstep | linear (8.6)
+    stroke_height: float | None = None  # flap: height above the hinge where `stroke` is given, m
 
 
 @dataclass(frozen=True)
@@ -379,6 +381,11 @@ def validate(doc: dict) -> dict:
     sch, validator = _schema_and_validator()
     errors = non_finite(doc) + [_describe(e) for e in sorted(validator.iter_errors(doc),
                                                              key=lambda e: list(map(str, e.absolute_path)))]
+    wm = doc.get("wavemaker")
+    if isinstance(wm, dict) and wm.get("type") == "flap" and wm.get("second_order") is True:
+        # the schema's default (true) is the piston's; said of a flap it would be ignored
+        errors.append("wavemaker.second_order = true: second-order generation is the piston's only (Madsen, "
+                      "method.md 8.4); a flap makes first-order waves here: remove the key or set it false")
     if errors:
         raise SceneError("invalid scene:\n  " + "\n  ".join(errors))
     doc = _fill_defaults(copy.deepcopy(doc), sch)

@@ -185,7 +185,9 @@ properties:
       wave_period: {type: number, exclusiveMinimum: 0, description: "wave period T, s"}
       stroke: {type: number, exclusiveMinimum: 0, description: "paddle stroke S0 (peak to peak), m; default Biesel's H / m1 (8.2)"}
       second_order: {type: boolean, default: true, description: "add Madsen's second-order term (8.4)"}
-      ramp_periods: {type: number, minimum: 0, default: 2.0, description: "smoothstep ramp length in periods (8.6)"}
+      ramp_periods: {type: number, minimum: 0, default: 2.0, description: "ramp length in periods (8.6)"}
+      ramp_shape: {enum: [smoothstep, linear], description: "the ramp's shape (8.6): smoothstep (absent: the default) or linear, as many laboratories ramp"}
+      stroke_height: {type: number, exclusiveMinimum: 0, description: "flap: height above the hinge at which `stroke` is given, m (a laboratory logs its flap's stroke there); absent: the still water level"}
       phase: {type: number, default: 0.0, description: "paddle phase delta, rad"}
       periods: {type: number, exclusiveMinimum: 0, description: "piston: generate this many periods, then ramp down (a finite wave train); default: no end"}
       absorption:

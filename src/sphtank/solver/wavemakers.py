@@ -27,11 +27,25 @@ def smoothstep(t, ramp_time):
     return tau * tau * (3.0 - 2.0 * tau), 6.0 * tau * (1.0 - tau) / ramp_time
 
 
-def envelope(t, ramp_time, stop_time):
-    """Ramp up over ramp_time (8.6) and, for a finite train, down over ramp_time after stop_time."""
-    f, df = smoothstep(t, ramp_time)
+def linear_ramp(t, ramp_time):
+    """Ramp f = t / T_r (f = 1 for t >= T_r), and df/dt   (8.6): a laboratory's linear ramp."""
+    if ramp_time <= 0.0 or t >= ramp_time:
+        return 1.0, 0.0
+    if t <= 0.0:
+        return 0.0, 0.0
+    return t / ramp_time, 1.0 / ramp_time
+
+
+RAMPS = {"smoothstep": smoothstep, "linear": linear_ramp}
+
+
+def envelope(t, ramp_time, stop_time, shape="smoothstep"):
+    """Ramp up over ramp_time (8.6) and, for a finite train, down over ramp_time after
+    stop_time; shape: a key of RAMPS."""
+    ramp = RAMPS[shape]
+    f, df = ramp(t, ramp_time)
     if t > stop_time:
-        g, dg = smoothstep(t - stop_time, ramp_time)
+        g, dg = ramp(t - stop_time, ramp_time)
         f, df = f * (1.0 - g), df * (1.0 - g) - f * dg
     return f, df
 
@@ -46,10 +60,11 @@ class Piston:
     phase: float  # delta, rad
     ramp_time: float  # s
     stop_time: float = math.inf  # s: ramped down over ramp_time from here (a finite wave train)
+    ramp_shape: str = "smoothstep"  # a key of RAMPS
 
     @classmethod
     def for_wave(cls, wave_height, wave_period, depth, g, ramp_periods=2.0, second_order=True,
-                 stroke=None, phase=0.0, periods=None):
+                 stroke=None, phase=0.0, periods=None, ramp_shape="smoothstep"):
         """The paddle that makes a wave of height H (m) and period T (s) in depth d (m);
         `stroke` (m) overrides Biesel's S0 = H / m1 (as a calibration does)."""
         s0 = linear_waves.piston_stroke(wave_height, wave_period, depth, g) if stroke is None else stroke
@@ -59,11 +74,11 @@ class Piston:
             a2 *= (stroke / linear_waves.piston_stroke(wave_height, wave_period, depth, g)) ** 2
         return cls(stroke=float(s0), a2=float(a2), omega=2.0 * math.pi / wave_period, phase=phase,
                    ramp_time=ramp_periods * wave_period,
-                   stop_time=math.inf if periods is None else periods * wave_period)
+                   stop_time=math.inf if periods is None else periods * wave_period, ramp_shape=ramp_shape)
 
     def motion(self, t):
         """Displacement X (m) and velocity U (m/s) of the paddle at time t (s)."""
-        f, df = envelope(t, self.ramp_time, self.stop_time)
+        f, df = envelope(t, self.ramp_time, self.stop_time, self.ramp_shape)
         arg = self.omega * t + self.phase
         x0 = 0.5 * self.stroke * math.sin(arg) + self.a2 * math.sin(2.0 * arg)
         u0 = 0.5 * self.stroke * self.omega * math.cos(arg) + 2.0 * self.omega * self.a2 * math.cos(2.0 * arg)
@@ -72,33 +87,41 @@ class Piston:
 
 @dataclass(frozen=True)
 class Flap:
-    """theta(t) = f(t) theta0 sin(w t + delta), tan theta0 = (S/2) / (d - b): a flap hinged
-    at height b above the bed whose stroke at the SWL is S (first-order flap theory,
-    theory.linear_waves.flap_height_to_stroke)."""
+    """theta(t) = f(t) theta0 sin(w t + delta), tan theta0 = (S/2) / z: a flap hinged at
+    height b above the bed whose stroke is S at the height z above the hinge (z = d - b, the
+    still water level, unless the scene gives wavemaker.stroke_height; first-order flap
+    theory, theory.linear_waves.flap_height_to_stroke, 8.5)."""
 
-    stroke: float  # S at the still water level, peak to peak, m
+    stroke: float  # S at stroke_height above the hinge, peak to peak, m
     hinge_height: float  # b, m
     depth: float  # d, m
     omega: float
     phase: float
     ramp_time: float
+    stroke_height: float | None = None  # z, m above the hinge (None: the still water level)
+    ramp_shape: str = "smoothstep"  # a key of RAMPS
 
     @classmethod
     def for_wave(cls, wave_height, wave_period, depth, g, hinge_height=0.0, ramp_periods=2.0,
-                 stroke=None, phase=0.0):
-        s = (linear_waves.flap_stroke(wave_height, wave_period, depth, hinge_height, g)
-             if stroke is None else stroke)
+                 stroke=None, phase=0.0, stroke_height=None, ramp_shape="smoothstep"):
+        """Biesel's stroke is at the still water level; a given `stroke` is at stroke_height."""
+        if stroke is None:
+            s, stroke_height = linear_waves.flap_stroke(wave_height, wave_period, depth, hinge_height, g), None
+        else:
+            s = stroke
         return cls(stroke=float(s), hinge_height=hinge_height, depth=depth,
-                   omega=2.0 * math.pi / wave_period, phase=phase, ramp_time=ramp_periods * wave_period)
+                   omega=2.0 * math.pi / wave_period, phase=phase, ramp_time=ramp_periods * wave_period,
+                   stroke_height=stroke_height, ramp_shape=ramp_shape)
 
     @property
     def amplitude(self):
         """theta0, rad."""
-        return math.atan(0.5 * self.stroke / (self.depth - self.hinge_height))
+        z = self.depth - self.hinge_height if self.stroke_height is None else self.stroke_height
+        return math.atan(0.5 * self.stroke / z)
 
     def motion(self, t):
         """Angle theta (rad) and angular velocity (rad/s) at time t (s)."""
-        f, df = smoothstep(t, self.ramp_time)
+        f, df = RAMPS[self.ramp_shape](t, self.ramp_time)
         arg = self.omega * t + self.phase
         a = self.amplitude
         return f * a * math.sin(arg), f * a * self.omega * math.cos(arg) + df * a * math.sin(arg)
@@ -134,10 +157,11 @@ def make(wm, depth, g, h=None):
         return FromFile(wm.motion_file)
     if wm.type == "flap":
         return Flap.for_wave(wm.wave_height, wm.wave_period, depth, g, hinge_height=wm.hinge_height,
-                             ramp_periods=wm.ramp_periods, stroke=wm.stroke, phase=wm.phase)
+                             ramp_periods=wm.ramp_periods, stroke=wm.stroke, phase=wm.phase,
+                             stroke_height=wm.stroke_height, ramp_shape=wm.ramp_shape)
     piston = Piston.for_wave(wm.wave_height, wm.wave_period, depth, g, ramp_periods=wm.ramp_periods,
                              second_order=wm.second_order, stroke=wm.stroke, phase=wm.phase,
-                             periods=wm.periods)
+                             periods=wm.periods, ramp_shape=wm.ramp_shape)
     ab = wm.absorption
     if ab is None or not ab.get("enabled", False):
         return piston
@@ -266,8 +290,8 @@ class AbsorbingPiston:
         late (the near field follows the paddle at once)."""
         w, ramp, stop = self.piston.omega, self.piston.ramp_time, self.piston.stop_time
         z = complex(math.cos(w * t + self.piston.phase), math.sin(w * t + self.piston.phase))
-        f, df = envelope(t, ramp, stop)
-        fd, dfd = envelope(t - self.group_delay, ramp, stop)
+        f, df = envelope(t, ramp, stop, self.piston.ramp_shape)
+        fd, dfd = envelope(t - self.group_delay, ramp, stop, self.piston.ramp_shape)
         first = (self._target_wave * complex(fd, -dfd / w) + self._target_near * complex(f, -df / w)) * z
         return first.real + fd * fd * (self._target2 * z * z).real
 
