@@ -361,7 +361,10 @@ def cmd_calibrate(args):
     except SceneError as exc:  # raised before the first run: no wavemaker, --at outside, too short
         print(f"sphtank: {exc}", file=sys.stderr)
         return 2
-    print(f"{scene.name}: stroke {res['stroke_m']:.5f} m (Biesel {res['biesel_stroke_m']:.5f} m) gives "
+    if res["bodies_left_out"]:
+        print(f"{scene.name}: calibrated in the empty tank: bodies {', '.join(res['bodies_left_out'])} "
+              "(and their lines and probes) left out")
+    print(f"{scene.name}: stroke {res['stroke_m']:.5f} m ({res['transfer_function']}: {res['biesel_stroke_m']:.5f} m) gives "
           f"H = {res['height_achieved_m']:.5f} m at x = {args.at} m (target {res['wave_height_target_m']} m) "
           f"after {len(res['runs'])} run(s); empty-tank K_R = {res['reflection_coefficient']:.3f}; "
           f"{'converged' if res['converged'] else 'NOT converged'} -> {Path(args.out) / 'calibration.json'}")

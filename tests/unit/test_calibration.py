@@ -134,3 +134,34 @@ def test_the_calibration_tank_holds_whole_spacings_of_water(dx, period):
     L = linear_waves.wavelength(period, D)
     assert scene.tank.length >= 2.95 + 2.5 * L - 0.005  # room for a wavelength and the 1.5 L zone
     assert scene.damping.x_start + scene.damping.length == pytest.approx(scene.tank.length, abs=0.5 * dx)
+
+
+def test_a_calibration_that_did_not_converge_returns_the_rescaled_stroke(load_case, tank, tmp_path):
+    # the last run's stroke missed; the stroke the calibration reports is the linear estimate
+    # that meets the target, S_last H / H_last
+    tank(lambda s: 0.5 * H * (s / 0.02) ** 0.1)
+    result = calibration.calibrate(_scene(load_case, stroke=0.02), 2.95, max_runs=2, out_dir=tmp_path)
+    last = result["runs"][-1]
+    assert result["stroke_m"] == pytest.approx(last["stroke_m"] * H / last["height_m"], rel=1e-12)
+
+
+def test_a_flap_calibrates_from_biesels_flap_stroke_and_says_so(load_case, tank, tmp_path):
+    wm = {"type": "flap", "hinge_height": 0.1, "second_order": False}
+    fake = tank(lambda s: H)
+    result = calibration.calibrate(_scene(load_case, **wm), 2.95, out_dir=tmp_path)
+    flap = linear_waves.flap_stroke(H, T, D, 0.1)
+    assert fake.strokes[0] == pytest.approx(flap, rel=1e-12) and result["biesel_stroke_m"] == pytest.approx(flap)
+    assert result["paddle"] == "flap" and "Biesel flap, hinge 0.1 m" in result["transfer_function"]
+    # a stroke logged 1.5 m above the hinge: the same angle, so S (d - b) / z
+    tank(lambda s: H)
+    at_z = calibration.calibrate(_scene(load_case, **wm, stroke_height=1.5, stroke=0.05), 2.95, out_dir=tmp_path)
+    assert at_z["biesel_stroke_m"] == pytest.approx(flap * 1.5 / (D - 0.1), rel=1e-12)
+    assert at_z["stroke_height_m"] == 1.5
+
+
+def test_a_calibration_leaves_the_bodies_out_and_names_them(load_case, tank, tmp_path):
+    fake = tank(lambda s: H)
+    scene = load_case("peng2013", run={"duration": 14.0})
+    result = calibration.calibrate(scene, 1.5, out_dir=tmp_path)
+    assert result["bodies_left_out"] == ["box"] and fake.scene.bodies == () and fake.scene.moorings == ()
+    assert result["transfer_function"] == "Biesel piston (method.md 8.2)"

@@ -41,12 +41,36 @@ def steady_window(scene, x_target):
     return t0, t1
 
 
+def transfer_stroke(wm, depth, g=9.81):
+    """(stroke, m, peak to peak, in the scene's convention; the transfer function's name) that
+    linear theory gives the scene's wavemaker for its target wave: Biesel's piston (8.2) or
+    flap for its hinge height (8.6, at the still water level, or at stroke_height above the
+    hinge where the scene gives it)."""
+    if wm.type == "flap":
+        s = linear_waves.flap_stroke(wm.wave_height, wm.wave_period, depth, wm.hinge_height, g)
+        z = depth - wm.hinge_height
+        if wm.stroke_height is not None:
+            return float(s) * wm.stroke_height / z, (f"Biesel flap, hinge {wm.hinge_height:g} m above the bed, "
+                                                      f"stroke at {wm.stroke_height:g} m above the hinge (method.md 8.6)")
+        return float(s), f"Biesel flap, hinge {wm.hinge_height:g} m above the bed, stroke at the still water level (method.md 8.6)"
+    return float(linear_waves.piston_stroke(wm.wave_height, wm.wave_period, depth, g)), "Biesel piston (method.md 8.2)"
+
+
 def calibrate(scene, x_target, tolerance=0.02, max_runs=4, out_dir=None):
-    """Calibrate the stroke of scene's wavemaker for H at x_target (m).  Returns a dict
-    (also written as calibration.json in out_dir when given)."""
+    """Calibrate the stroke of scene's wavemaker for H at x_target (m) in the empty tank: the
+    scene's bodies, their lines and probes are left out (and named in the record).  Returns
+    a dict (also written as calibration.json in out_dir when given): `stroke_m` is the last
+    run's stroke where it met the target within the tolerance, else that stroke rescaled by
+    H / H1 (the linear estimate; `converged` false)."""
     wm = scene.wavemaker
     if wm is None:
         raise scenes.SceneError("wavemaker: missing; a calibration needs a wavemaker scene")
+    if wm.motion_file is not None:
+        raise scenes.SceneError("wavemaker.motion_file: a paddle driven from a file has no stroke to calibrate; "
+                                "give wave_height and wave_period instead")
+    removed = [b.name for b in scene.bodies]
+    if removed:
+        scene = scenes.replace(scene, bodies=[], moorings=[], probes=[])
     if out_dir is None:
         import tempfile
         out_dir = tempfile.mkdtemp(prefix="sphtank-calibration-")
@@ -61,7 +85,8 @@ def calibrate(scene, x_target, tolerance=0.02, max_runs=4, out_dir=None):
             f"(tank.length = {scene.tank.length!r}); must be > {wm.x!r} and < {x_last:.4g}")
     t0, t1 = steady_window(scene, x_target)
     gauges = [scenes.Gauge("target", x_target), scenes.Gauge("quarter", x_target + 0.25 * L)]
-    stroke = wm.stroke or linear_waves.piston_stroke(wm.wave_height, wm.wave_period, depth)
+    theory_stroke, transfer = transfer_stroke(wm, depth, scene.fluid.gravity)
+    stroke = wm.stroke or theory_stroke
     runs = []
     for r in range(max_runs):
         sc = scenes.replace(scene, wavemaker={"stroke": stroke}, output={"snapshot_times": []})
@@ -87,12 +112,15 @@ def calibrate(scene, x_target, tolerance=0.02, max_runs=4, out_dir=None):
             break
         stroke *= wm.wave_height / h1
     last = runs[-1]
+    converged = abs(last["height_m"] / wm.wave_height - 1.0) <= tolerance
     result = {
         "case": scene.name, "wave_height_target_m": wm.wave_height, "wave_period_s": wm.wave_period,
         "depth_m": depth, "x_target_m": x_target, "window_s": [t0, t1], "tolerance": tolerance,
-        "stroke_m": last["stroke_m"], "height_achieved_m": last["height_m"],
-        "converged": abs(last["height_m"] / wm.wave_height - 1.0) <= tolerance,
-        "biesel_stroke_m": linear_waves.piston_stroke(wm.wave_height, wm.wave_period, depth),
+        "stroke_m": last["stroke_m"] if converged else stroke, "height_achieved_m": last["height_m"],
+        "converged": converged, "paddle": wm.type, "transfer_function": transfer,
+        "biesel_stroke_m": theory_stroke,
+        **({"stroke_height_m": wm.stroke_height} if wm.type == "flap" and wm.stroke_height is not None else {}),
+        "bodies_left_out": removed,
         "reflection_coefficient": last["reflection_coefficient"], "runs": runs,
         "dx_m": scene.numerics.dx, "scene_hash": scene.hash(),
         "provenance": {k: v for k, v in provenance().items()},
