@@ -160,9 +160,12 @@ def _wave_line(wm, depth: float, dx: float) -> str:
     T, H = wm.wave_period, wm.wave_height
     k = float(lw.wavenumber(T, depth))
     L, kd = 2.0 * math.pi / k, k * depth
-    biesel = (lw.flap_stroke(H, T, depth, wm.hinge_height) if wm.type == "flap"
-              else lw.piston_stroke(H, T, depth))
-    stroke = f"stroke {wm.stroke:.4g} m (Biesel {biesel:.4g} m)" if wm.stroke else f"Biesel stroke {biesel:.4g} m"
+    from sphtank.simulation.calibration import transfer_stroke
+
+    biesel, _ = transfer_stroke(wm, depth)  # in the scene's convention (a flap's stroke_height)
+    where = f" at {wm.stroke_height:g} m above the hinge" if wm.type == "flap" and wm.stroke_height else ""
+    stroke = (f"stroke {wm.stroke:.4g} m{where} (Biesel {biesel:.4g} m)" if wm.stroke
+              else f"Biesel stroke {biesel:.4g} m")
     return (f"wave: T = {T} s, H = {H} m, L = {L:.4g} m ({L / dx:.0f} dx), H = {H / dx:.2g} dx, kd = {kd:.3g}, "
             f"H/L = {H / L:.3g} ({H / float(lw.breaking_limit(T, depth)):.0%} of Miche's limit), {stroke}")
 

@@ -52,3 +52,22 @@ def test_a_centre_of_gravity_off_the_centreline_heels_the_body_until_b_is_under_
 def test_a_body_heavier_than_its_volume_of_water_sinks():
     v = geometry.rectangle((1.0, 0.6), 0.4, 0.2)
     assert hydrostatics(v, 1200.0 * 0.08, (1.0, 0.6), 0.6).equilibrium_draft is None
+
+
+def test_the_laboratory_case_file_represents_the_section_and_its_rig():
+    """config/cases/sundsdal2025.yaml: the represented outline displaces the published area
+    at the set draft, and the rig is the laboratory's per metre (59.72 N/m and 8.70 N s/m
+    over the 0.586 m model; 0.303 kg of sway-only mass)."""
+    from sphtank import scenes
+    from sphtank.scenes.lattice import represented_outline
+
+    from conftest import CASES
+
+    scene = scenes.load(CASES / "sundsdal2025.yaml")
+    body = scene.bodies[0]
+    h = hydrostatics(represented_outline(scene, 0), body.mass, body.center_of_gravity, scene.water.depth)
+    assert h.displaced_area == pytest.approx(0.078875, rel=2e-4) and h.draft == pytest.approx(0.2, abs=1e-12)
+    point, k, c, extra = body.rig_constants()
+    assert point == body.center_of_gravity
+    assert k[0] == pytest.approx(59.72 / 0.586, rel=1e-3) and c[0] == pytest.approx(8.70 / 0.586, rel=1e-3)
+    assert extra == pytest.approx((0.303 / 0.586, 0.0, 0.0), rel=1e-3)
