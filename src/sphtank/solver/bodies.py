@@ -74,19 +74,20 @@ class RigidBodies:
         extra = np.array([r[3] for r in rigs], dtype=float).reshape(nb, 3)
         self.dof_mass = np.column_stack([self.mass + extra[:, 0], self.mass + extra[:, 1],
                                          self.inertia + extra[:, 2]]).reshape(nb, 3)
-        # the stiffest line limits the step: dt <= 0.1 sqrt(M / k) per body
+        # the stiffest line limits the step: dt <= f sqrt(M / k) per body (f = 0.1 unless the scene says)
         self.dt_limit = math.inf
+        f = scene.numerics.spring_step_fraction
         for s in range(nb):
             for d in range(3):  # a rig's spring: the same bound on its dof's own mass
                 if self.rig_k[s, d] > 0 and self.free[s, d]:
-                    self.dt_limit = min(self.dt_limit, 0.1 * math.sqrt(self.dof_mass[s, d] / self.rig_k[s, d]))
+                    self.dt_limit = min(self.dt_limit, f * math.sqrt(self.dof_mass[s, d] / self.rig_k[s, d]))
             k_sum = self.line_k[self.line_body == s].sum()
             if k_sum > 0:
-                self.dt_limit = min(self.dt_limit, 0.1 * math.sqrt(self.mass[s] / k_sum))
+                self.dt_limit = min(self.dt_limit, f * math.sqrt(self.mass[s] / k_sum))
                 r2 = np.sum(self.line_local[self.line_body == s] ** 2, axis=1)
                 kr = float((self.line_k[self.line_body == s] * r2).sum())
                 if kr > 0 and self.free[s, 2]:
-                    self.dt_limit = min(self.dt_limit, 0.1 * math.sqrt(self.inertia[s] / kr))
+                    self.dt_limit = min(self.dt_limit, f * math.sqrt(self.inertia[s] / kr))
         self.index = np.zeros(0, dtype=np.int64)
         self.slot = np.zeros(0, dtype=np.int64)
         self.refresh_index(particles)
