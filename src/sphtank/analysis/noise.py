@@ -12,7 +12,9 @@ harmonic fit that hides the noise:
 - high_share: the share of the variance (mean removed) above a multiple of the wave
   frequency;
 - spectra: the amplitude spectra of a run's tensions, probe pressures and paddle
-  velocity over a window, with the acoustic frequencies as a coordinate.
+  velocity over a window, with the acoustic frequencies as a coordinate;
+- field_pressure_noise: the rms of the fluid particles' pressure about a field smooth in
+  space and in time (the checkerboard of a pressure snapshot, Fig. 16).
 
 Units: t in s, signals in their own unit (N/m, Pa, m/s), frequencies in Hz.
 """
@@ -23,7 +25,7 @@ import xarray as xr
 
 from sphtank.analysis.harmonics import harmonic
 
-__all__ = ["acoustic_frequencies", "noise_ratio", "high_share", "spectra"]
+__all__ = ["acoustic_frequencies", "noise_ratio", "high_share", "spectra", "field_pressure_noise"]
 
 
 def acoustic_frequencies(c0, depth, n_modes=3):
@@ -188,3 +190,54 @@ def analyse(run: xr.Dataset, period: float, depth: float, window) -> xr.Dataset:
     commit, dirty = git_commit()
     out.attrs["analysis_git_commit"] = commit + (" (dirty)" if dirty else "")
     return out
+
+
+def field_pressure_noise(times, xs, ys, ps, period, depth, rho0, g, bin_size, window=None, min_count=4):
+    """The particle noise of pressure snapshots (Pa): the rms over fluid particles and
+    snapshots of p_i - rho0 g (d - y_i) - P(bin_i, t), where P is, in each square bin of
+    side bin_size (m) on a fixed grid, the bin's mean dynamic pressure fitted in time by a
+    mean and the first harmonic of the wave period over the snapshots.  The hydrostatic
+    part is taken out first, so that a bin's own hydrostatic range (rho0 g bin_size) is not
+    counted; what is left is what varies from particle to particle.  times (n_s,) s; xs,
+    ys, ps: sequences of the fluid particles' arrays per snapshot (m, m, Pa); window:
+    (x0, x1) m, the span measured (default all); bins with fewer than min_count particles
+    in any snapshot (the surface, splashes) are left out.  Returns (rms Pa, particles
+    counted over all snapshots)."""
+    times = np.asarray(times, dtype=float)
+    if times.size < 3:
+        raise ValueError(f"field_pressure_noise: {times.size} snapshots; the fit in time needs at least 3")
+    keys, dyn = [], []
+    for x, y, p in zip(xs, ys, ps):
+        x, y, p = (np.asarray(a, dtype=float) for a in (x, y, p))
+        sel = np.isfinite(p)
+        if window is not None:
+            sel &= (x >= window[0]) & (x <= window[1])
+        ix = np.floor(x[sel] / bin_size).astype(np.int64)
+        iy = np.floor(y[sel] / bin_size).astype(np.int64)
+        keys.append(ix * 1_000_003 + iy)
+        dyn.append(p[sel] - rho0 * g * (depth - y[sel]))
+    common = set(np.unique(keys[0]))
+    for k in keys[1:]:
+        common &= set(np.unique(k))
+    common = np.array(sorted(common), dtype=np.int64)
+    means = np.full((times.size, common.size), np.nan)
+    for s, (k, d) in enumerate(zip(keys, dyn)):
+        idx = np.searchsorted(common, k)
+        ok = (idx < common.size) & (common[np.minimum(idx, common.size - 1)] == k)
+        count = np.bincount(idx[ok], minlength=common.size)
+        total = np.bincount(idx[ok], weights=d[ok], minlength=common.size)
+        means[s] = np.where(count >= min_count, total / np.maximum(count, 1), np.nan)
+    full = np.all(np.isfinite(means), axis=0)
+    w = 2.0 * np.pi / period
+    basis = np.column_stack([np.ones_like(times), np.cos(w * times), np.sin(w * times)])
+    coef, *_ = np.linalg.lstsq(basis, np.where(np.isfinite(means), means, 0.0), rcond=None)
+    smooth = basis @ coef  # (n_s, bins): the bins' fitted dynamic pressure at each snapshot
+    sq, n = 0.0, 0
+    for s, (k, d) in enumerate(zip(keys, dyn)):
+        idx = np.searchsorted(common, k)
+        ok = (idx < common.size) & (common[np.minimum(idx, common.size - 1)] == k)
+        ok[ok] &= full[idx[ok]]
+        r = d[ok] - smooth[s, idx[ok]]
+        sq += float(np.sum(r * r))
+        n += int(r.size)
+    return (float(np.sqrt(sq / n)) if n else float("nan")), n

@@ -29,6 +29,24 @@ def _window(f):
     return (x0, x1, float(np.nanmin(ys)) - 0.03, float(np.nanmax(ys)) + 0.03) if ys.size else (x0, x1, 0.0, 1.0)
 
 
+def _particle_noise(f, win, density):
+    """field_pressure_noise over the figure's snapshots and x-window, bins of 2h (Pa)."""
+    from sphtank.analysis.noise import field_pressure_noise
+
+    snaps = last_snapshots(f)
+    kind = np.asarray(f["kind"].values)
+    fluid = kind == FLUID
+    h = float(f.attrs.get("h_m", 1.5 * float(density.attrs.get("dx_m", 0.01))))  # the run's own h
+    period = float(density.attrs.get("wave_period_s", 1.0))
+    depth = float(density.attrs.get("depth_m", 0.6))
+    if len(snaps) < 3:
+        return float("nan")
+    r, _ = field_pressure_noise(f["time"].values[snaps], [f["x"].values[s][fluid] for s in snaps],
+                                [f["y"].values[s][fluid] for s in snaps], [f["p"].values[s][fluid] for s in snaps],
+                                period, depth, 1000.0, 9.81, 2.0 * h, window=win[:2])
+    return r
+
+
 def figure(density, fields, path):
     """Fluid particles coloured by pressure p (Pa, one colour scale), body and wall
     particles grey; columns 700 and 400 kg/m3, rows the snapshots t0 + k T/4, each column
@@ -89,6 +107,13 @@ def figure(density, fields, path):
                  "(left 700 kg/m3, right 400 kg/m3; body and walls grey)", fontsize=10)
     shown = density.isel(density=[int(np.flatnonzero(np.isclose(rhos, r))[0]) for r in DENSITIES
                                   if np.isclose(rhos, r).any()])
+    noise = []
+    for rho, case, f, win in cols:
+        if f is not None:
+            r = _particle_noise(f, win, density)
+            noise.append(f"{rho:g} kg/m3 {r:.0f} Pa" if np.isfinite(r) else f"{rho:g} kg/m3 n/a")
     what = (f"x-window body centre +- {HALF_WINDOW:g} m; colours 1-99 percentile of p; "
+            f"particle noise (rms of p about a field smooth in bins of 2h and in time, "
+            f"analysis.noise.field_pressure_noise): {', '.join(noise) or 'n/a'}; "
             "the paper prints no numbers for Fig. 16; paper: Ren et al., Fig. 16")
     return finish_study(fig, shown, what, path)
