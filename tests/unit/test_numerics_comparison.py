@@ -32,3 +32,20 @@ def test_a_twin_not_run_leaves_its_column_empty_and_says_so(tmp_path):
     assert table.ours.notna().all() and table.ours_paper_numerics.isna().all()
     assert "No tables of profile twin here" in (tmp_path / "c.md").read_text()
     assert not math.isnan(table.reference_value.iloc[0])
+
+
+def test_report_md_shows_the_comparison_where_the_profile_has_one(tmp_path):
+    from sphtank.reproduction import report
+
+    _table4(tmp_path / "quick" / "tables", [3.9, 1.2])
+    _table4(tmp_path / "twin" / "tables", [3.1, 0.8])
+    numerics_comparison.write(tmp_path / "quick" / "tables", tmp_path / "twin" / "tables", "quick", "twin", "default",
+                              tmp_path / "quick" / "tables" / "numerics_comparison.csv",
+                              tmp_path / "quick" / "tables" / "numerics_comparison.md")
+    text = report.build_report(tmp_path / "quick", "quick")
+    section = text[text.index("## Ours with the default numerics"):]
+    body = section.split("##")[1]
+    cells = [[c.strip() for c in line.strip("|").split("|")] for line in body.splitlines() if line.startswith("| table4")]
+    assert ["table4_floating_immersion", "10", "Ht1_cm", "paper", "1", "1.2", "0.8"] in cells
+    (tmp_path / "quick" / "tables" / "numerics_comparison.csv").unlink()
+    assert "## Ours with the default numerics" not in report.build_report(tmp_path / "quick", "quick")

@@ -598,6 +598,20 @@ class Report:
                       "(max - min) / max |value| over each case's runs. Per quantity, over the cases:")
             self.add(table_md(agg), "")
 
+    def numerics_comparison(self):
+        """tables/numerics_comparison (where the profile has a paper-numerics twin): ours with
+        the profile's numerics set, ours with the paper's numerics, and the reference."""
+        if not self.path("tables", "numerics_comparison.csv").is_file():
+            return
+        self.add("## Ours with the default numerics, with the paper's numerics, and the paper's", "")
+        blocks = self.csv("numerics_comparison")
+        self.para(self.source("numerics_comparison") + " `ours`: this profile's runs; `ours_paper_numerics`: the "
+                  "same cases at the same resolution with the paper's numerics (empty where that profile has "
+                  "no results here); `reference_value`: the paper's, the theory's or the experiment's, as "
+                  "`reference` says.")
+        if blocks:
+            self.add(table_md(blocks[0]), "")
+
     def validation(self):
         self.add("## Validation errors", "")
         self._validation_case1()
@@ -985,6 +999,7 @@ def build_report(results_dir: Path, profile: str) -> str:
     r.header()
     r.summary(conclusions)
     r.paper_tables()
+    r.numerics_comparison()
     r.conclusions(conclusions)
     r.validation()
     r.run_times()
