@@ -201,3 +201,25 @@ def test_rejects_nonpositive_input():
         lw.wavenumber(-1.0, 0.6)
     with pytest.raises(ValueError):
         lw.flap_height_to_stroke(1.0, 1.0)
+
+
+@pytest.mark.parametrize("period, depth, hinge", [(1.0, 0.6, 0.0), (1.0, 0.6, 0.1), (0.897, 1.0, 0.1)])
+def test_flap_near_field_is_the_projection_of_its_profile_on_the_modes(period, depth, hinge):
+    """flap_near_field's closed-form projections against a quadrature of the flap's profile
+    f = (z + l)/l above the hinge on each mode, and its progressive projection against the
+    flap's transfer function."""
+    from sphtank.theory.mei_black import dispersion_roots
+
+    kap = dispersion_roots(2 * np.pi / period, depth, 40)
+    k, kn = float(-kap[0].imag), kap[1:].real
+    z = np.linspace(-depth, 0.0, 50_001)
+    f = np.where(z >= -(depth - hinge), (z + depth - hinge) / (depth - hinge), 0.0)
+    i0 = np.trapezoid(f * np.cosh(k * (z + depth)), z)
+    q0 = np.cosh(k * depth) * i0 / (k * np.trapezoid(np.cosh(k * (z + depth)) ** 2, z))
+    qn = np.array([np.cos(m * depth) * np.trapezoid(f * np.cos(m * (z + depth)), z)
+                   / (m * np.trapezoid(np.cos(m * (z + depth)) ** 2, z)) for m in kn])
+    for x in (0.02, 0.1, 0.3):
+        e = 1j * np.sum(qn * np.exp(-kn * x)) / q0
+        assert lw.flap_near_field(x, period, depth, hinge, n_modes=40) == pytest.approx(e, abs=1e-7)
+    m1 = 4 * np.sinh(k * depth) * k * i0 / (np.sinh(2 * k * depth) + 2 * k * depth)
+    assert m1 == pytest.approx(lw.flap_height_to_stroke(k * depth, hinge / depth), rel=1e-7)

@@ -244,6 +244,47 @@ def piston_near_field(x, T, d, n_modes=200, g=G):
     return complex(out) if x.ndim == 0 else out
 
 
+def _flap_mode_integrals(k, d, b):
+    """INT f(z) cos k_n(z + d) dz over the depth for the flap's displacement profile
+    f = (z + l)/l above its hinge (l = d - b, b >= 0 the hinge's height above the bed) and 0
+    below: (1/l)[l sin(k d)/k + (cos k d - cos k b)/k^2] for real k, the evanescent modes."""
+    lv = d - b
+    return (lv * np.sin(k * d) / k + (np.cos(k * d) - np.cos(k * b)) / (k * k)) / lv
+
+
+def flap_near_field(x, T, d, hinge_height=0.0, n_modes=200, g=G):
+    """Elevation of a flap's evanescent modes at distance x (m) from its face, relative to
+    its progressive wave: E(x) of (8.13) for the flap's displacement profile, hinged
+    hinge_height = b (m, >= 0) above the bed.  As piston_near_field, with the projections of
+    the profile f(z) = (z + l)/l (l = d - b) on the modes:
+
+        E(x) = i sum_n q_n e^{-k_n x} / q_0,
+        q_n = cos(k_n d) INT f cos k_n(z + d) dz / (k_n N_n),  N_n = (2 k_n d + sin 2 k_n d) / (4 k_n),
+        q_0 = cosh(k d) INT f cosh k(z + d) dz / (k N_0),    N_0 = (2 k d + sinh 2 k d) / (4 k),
+
+    whose q_0 gives flap_height_to_stroke: H/S = 4 k sinh(kd) INT f cosh k(z+d) dz /
+    (sinh 2kd + 2kd).  The flap's evanescent field is weaker than the piston's: it moves
+    less water deep down, where the modes' content lies."""
+    from sphtank.theory.mei_black import dispersion_roots
+
+    d = float(_positive("d", d))
+    b = float(hinge_height)
+    if not 0.0 <= b < d:
+        raise ValueError(f"hinge_height must be in [0, d) (got {b!r} for d = {d!r})")
+    omega = 2.0 * np.pi / float(_positive("T", T))
+    kap = dispersion_roots(omega, d, n_modes, g=g)
+    k, kn = float(-kap[0].imag), kap[1:].real
+    lv = d - b
+    i0 = (lv * np.sinh(k * d) / k - (np.cosh(k * d) - np.cosh(k * b)) / (k * k)) / lv
+    q0 = np.cosh(k * d) * i0 * 4.0 / (2.0 * k * d + np.sinh(2.0 * k * d))
+    qn = np.cos(kn * d) * _flap_mode_integrals(kn, d, b) * 4.0 / (2.0 * kn * d + np.sin(2.0 * kn * d))
+    x = np.asarray(x, dtype=float)
+    if np.any(x < 0):
+        raise ValueError(f"x must be >= 0, the distance from the paddle (got {x!r})")
+    out = 1j * np.sum(qn * np.exp(-np.multiply.outer(x, kn)), axis=-1) / q0
+    return complex(out) if x.ndim == 0 else out
+
+
 def stokes2_amplitude(H, T, d, g=G):
     """Amplitude (m) of the bound second harmonic of a Stokes wave of height H (m):
     (pi H^2 / (8 L)) cosh kd (2 + cosh 2kd) / sinh^3 kd, as in stokes2_elevation."""
