@@ -1,4 +1,4 @@
-"""The absorbing piston in SPH (sphtank.benchmarks.absorption, docs/method.md 8.13-8.17): an 8-period
+"""The absorbing piston and flap in SPH (sphtank.benchmarks.absorption, docs/method.md 8.13-8.18): an 8-period
 train of T = 1 s sent to the end wall of a 3.6 m tank and back, at dx = 0.02 m (about 40 s;
 at 0.04 m the returning wave is too small against the surface's particle noise to measure a
 few per cent).  The longer trains at T = 1 s and 2 s are `snakemake benchmark`'s
@@ -20,11 +20,13 @@ from sphtank.analysis.paddle import paddle_reflection
 DX = 0.02
 
 
-@pytest.fixture(scope="module", params=[1.0], ids=["T1"])
+@pytest.fixture(scope="module", params=["piston", "flap"], ids=["piston_T1", "flap_T1"])
 def train(request, tmp_path_factory):
-    period = request.param
-    scene, timing = absorption.train_scene(period, DX, periods=8)
-    out = tmp_path_factory.mktemp(f"train_T{period:g}")
+    # the flap hinged at the bed, absorbing at the still water level (method.md 8.18): measured
+    # 4.9 % (the piston 3.4 %), the one of the two nearest its bound
+    period, paddle = 1.0, request.param
+    scene, timing = absorption.train_scene(period, DX, periods=8, paddle=paddle)
+    out = tmp_path_factory.mktemp(f"train_{paddle}_T{period:g}")
     simulation.from_scene(scene, out).run()
     return scene, timing, xr.open_dataset(out / "run.nc", engine="netcdf4").load()
 

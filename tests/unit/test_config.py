@@ -360,7 +360,12 @@ def test_check_warns_of_a_stiff_line_setting_millions_of_steps(capsys):
                          "run": {"duration": 1.0}})
     _estimate_or_refuse(scene, force=False)
     err = capsys.readouterr().err
-    assert "warning:" in err and "steps for 1 s" in err and "lines (dt <= 0.1 sqrt(M / sum k)" in err
+    # the lines' stiffer bound, in roll for case 2's box (sqrt(I_G / sum k r^2) < sqrt(M / sum k))
+    assert "warning:" in err and "steps for 1 s" in err and "lines in roll (dt <= 0.1 sqrt(I_G / sum k r^2)" in err
+    import math
+    kr = sum(1e12 * ((ml.fairlead[0] - scene.bodies[0].center_of_gravity[0]) ** 2
+                     + (ml.fairlead[1] - scene.bodies[0].center_of_gravity[1]) ** 2) for ml in scene.moorings)
+    assert f"dt about {0.1 * math.sqrt(scene.bodies[0].inertia / kr):.3g} s" in err
 
 
 @pytest.mark.parametrize("text, match", [

@@ -59,9 +59,10 @@ def train_timing(period, dx, depth=DEPTH, periods=None):
 
 
 def train_scene(period, dx, wave_height=0.04, absorption=None, name=None, depth=DEPTH, second_order=True,
-                periods=None):
+                periods=None, paddle="piston", hinge_height=0.0):
     """The scene of the check (scenes.Scene) and its timing.  absorption: the
-    wavemaker.absorption section (default: enabled, with the schema's defaults)."""
+    wavemaker.absorption section (default: enabled, with the schema's defaults); paddle:
+    piston, or flap hinged hinge_height (m) above the bed (first order)."""
     timing = train_timing(period, dx, depth, periods)
     ramp, periods = _train(period, periods)
     s = (timing.s_near, 0.5 * (timing.s_near + timing.s_far), timing.s_far)
@@ -72,9 +73,10 @@ def train_scene(period, dx, wave_height=0.04, absorption=None, name=None, depth=
         "tank": {"length": PADDLE_X + timing.wall, "height": depth + 0.3},
         "water": {"depth": depth},
         "numerics": {"dx": dx},
-        "wavemaker": {"type": "piston", "x": PADDLE_X, "wave_height": wave_height, "wave_period": period,
-                      "second_order": second_order, "ramp_periods": ramp, "periods": periods,
-                      "absorption": {"enabled": True} if absorption is None else dict(absorption)},
+        "wavemaker": {"type": paddle, "x": PADDLE_X, "wave_height": wave_height, "wave_period": period,
+                      "second_order": second_order and paddle == "piston", "ramp_periods": ramp, "periods": periods,
+                      "absorption": {"enabled": True} if absorption is None else dict(absorption),
+                      **({"hinge_height": hinge_height} if paddle == "flap" else {})},
         "run": {"duration": duration},
         "output": {"every": 0.01, "snapshot_times": []},
         "gauges": [{"name": f"A{j + 1}", "x": PADDLE_X + v} for j, v in enumerate(s)],

@@ -191,11 +191,11 @@ properties:
       ramp_shape: {enum: [smoothstep, linear], description: "the ramp's shape (8.6): smoothstep (absent: the default) or linear, as many laboratories ramp"}
       stroke_height: {type: number, exclusiveMinimum: 0, description: "flap: height above the hinge at which `stroke` is given, m (a laboratory logs its flap's stroke there); absent: the still water level"}
       phase: {type: number, default: 0.0, description: "paddle phase delta, rad"}
-      periods: {type: number, exclusiveMinimum: 0, description: "piston: generate this many periods, then ramp down (a finite wave train); default: no end"}
+      periods: {type: number, exclusiveMinimum: 0, description: "generate this many periods, then ramp down (a finite wave train); default: no end"}
       absorption:
         type: object
         additionalProperties: false
-        description: active wave absorption of the piston after the ramp (docs/method.md 8.7-8.17)
+        description: active wave absorption of the piston or the flap after the ramp (docs/method.md 8.7-8.18)
         properties:
           enabled: {type: boolean, default: true}
           controller: {enum: [resonant, plain], default: resonant, description: "resonant: eta_R filtered by a resonator at the wave's frequency and compensated there for the gauge's distance, the paddle's near field and the filters' lag (8.14-8.17); plain: (8.7-8.8) unfiltered, which reflects about a third of an incoming T = 1 s wave"}

@@ -4,7 +4,8 @@ and velocity U(t), or the flap's angle theta(t) (rad, positive when the top move
 towards +x) and angular velocity, from theory (Biesel first order, Madsen's second
 order for the piston, smoothstep ramp) or from a laboratory time series.
 
-A piston can absorb the waves that come back to it (AbsorbingPiston, method.md 8.7-8.11).
+A piston or a flap can absorb the waves that come back to it (AbsorbingPiston, AbsorbingFlap,
+method.md 8.7-8.18).
 """
 from __future__ import annotations
 
@@ -100,10 +101,11 @@ class Flap:
     ramp_time: float
     stroke_height: float | None = None  # z, m above the hinge (None: the still water level)
     ramp_shape: str = "smoothstep"  # a key of RAMPS
+    stop_time: float = math.inf  # s: ramped down over ramp_time from here (a finite wave train)
 
     @classmethod
     def for_wave(cls, wave_height, wave_period, depth, g, hinge_height=0.0, ramp_periods=2.0,
-                 stroke=None, phase=0.0, stroke_height=None, ramp_shape="smoothstep"):
+                 stroke=None, phase=0.0, stroke_height=None, ramp_shape="smoothstep", periods=None):
         """Biesel's stroke is at the still water level; a given `stroke` is at stroke_height."""
         if stroke is None:
             s, stroke_height = linear_waves.flap_stroke(wave_height, wave_period, depth, hinge_height, g), None
@@ -111,7 +113,8 @@ class Flap:
             s = stroke
         return cls(stroke=float(s), hinge_height=hinge_height, depth=depth,
                    omega=2.0 * math.pi / wave_period, phase=phase, ramp_time=ramp_periods * wave_period,
-                   stroke_height=stroke_height, ramp_shape=ramp_shape)
+                   stroke_height=stroke_height, ramp_shape=ramp_shape,
+                   stop_time=math.inf if periods is None else periods * wave_period)
 
     @property
     def amplitude(self):
@@ -119,9 +122,14 @@ class Flap:
         z = self.depth - self.hinge_height if self.stroke_height is None else self.stroke_height
         return math.atan(0.5 * self.stroke / z)
 
+    @property
+    def stroke_at_swl(self):
+        """The stroke at the still water level, 2 (d - b) tan theta0, m."""
+        return 2.0 * (self.depth - self.hinge_height) * math.tan(self.amplitude)
+
     def motion(self, t):
         """Angle theta (rad) and angular velocity (rad/s) at time t (s)."""
-        f, df = RAMPS[self.ramp_shape](t, self.ramp_time)
+        f, df = envelope(t, self.ramp_time, self.stop_time, self.ramp_shape)
         arg = self.omega * t + self.phase
         a = self.amplitude
         return f * a * math.sin(arg), f * a * self.omega * math.cos(arg) + df * a * math.sin(arg)
@@ -155,15 +163,22 @@ def make(wm, depth, g, h=None):
     length, spaces the absorption gauge's points."""
     if wm.motion_file is not None:
         return FromFile(wm.motion_file)
+    ab = wm.absorption
+    absorbing = ab is not None and ab.get("enabled", False)
     if wm.type == "flap":
-        return Flap.for_wave(wm.wave_height, wm.wave_period, depth, g, hinge_height=wm.hinge_height,
+        flap = Flap.for_wave(wm.wave_height, wm.wave_period, depth, g, hinge_height=wm.hinge_height,
                              ramp_periods=wm.ramp_periods, stroke=wm.stroke, phase=wm.phase,
-                             stroke_height=wm.stroke_height, ramp_shape=wm.ramp_shape)
+                             stroke_height=wm.stroke_height, ramp_shape=wm.ramp_shape, periods=wm.periods)
+        if not absorbing:
+            return flap
+        return AbsorbingFlap(flap, depth, g, gauge_points=gauge_points(ab["gauge_offset"], ab["gauge_width"], h),
+                             controller=ab["controller"], gain=ab["gain"], drift_periods=ab["drift_periods"],
+                             limit_acceleration=ab["limit_acceleration"], bandwidth=ab["bandwidth"],
+                             filter_order=ab["filter_order"], filter_cutoff=ab["filter_cutoff"])
     piston = Piston.for_wave(wm.wave_height, wm.wave_period, depth, g, ramp_periods=wm.ramp_periods,
                              second_order=wm.second_order, stroke=wm.stroke, phase=wm.phase,
                              periods=wm.periods, ramp_shape=wm.ramp_shape)
-    ab = wm.absorption
-    if ab is None or not ab.get("enabled", False):
+    if not absorbing:
         return piston
     return AbsorbingPiston(piston, depth, g, gauge_points=gauge_points(ab["gauge_offset"], ab["gauge_width"], h),
                            controller=ab["controller"], gain=ab["gain"], drift_periods=ab["drift_periods"],
@@ -222,14 +237,14 @@ class AbsorbingPiston:
         self.depth, self.g = float(depth), float(g)
         k = linear_waves.wavenumber(period, depth, g)
         self.wavenumber = float(k)
-        m1 = float(linear_waves.piston_height_to_stroke(k * depth))
+        m1 = self._height_to_stroke(float(k))
         self.resonant = controller == "resonant"
         self.gain = omega / m1 if (gain == "frequency" or self.resonant) else math.sqrt(g / depth)
-        self.amplitude = 0.5 * m1 * piston.stroke  # first-order wave amplitude of the stroke used, m
+        self.amplitude = 0.5 * m1 * self._swl_stroke()  # first-order wave amplitude of the stroke used, m
         xs = np.atleast_1d(np.asarray(gauge_points, dtype=float))
         self.gauge_points = xs
         self.gauge_offset = float(xs.mean())
-        near = (np.asarray(linear_waves.piston_near_field(xs, period, depth, g=g)) if self.resonant
+        near = (np.asarray(self._near_field(xs, period)) if self.resonant
                 else np.zeros(xs.shape, dtype=complex))
         # target at the gauge: first order (progressive, near field) and the bound second harmonic;
         # the progressive part's envelope arrives a group delay after the paddle's
@@ -240,7 +255,7 @@ class AbsorbingPiston:
         self._target2 = a2 * complex(np.mean(np.exp(-2j * k * xs)))
         self.group_delay = float(xs.mean() / linear_waves.group_speed(period, depth, g)) if self.resonant else 0.0
         self.drift_time = drift_periods * period
-        self.max_dudt = limit_acceleration * 0.5 * piston.stroke * omega**2
+        self.max_dudt = limit_acceleration * 0.5 * self._swl_stroke() * omega**2
         self.zeta = float(bandwidth)
         self.filter_order = int(filter_order) if self.resonant else 0
         self.filter_time = 1.0 / (filter_cutoff * omega)
@@ -255,13 +270,26 @@ class AbsorbingPiston:
         self.last_eta_reflected = 0.0  # eta_R at the gauge, unfiltered, m
         self.last_signal = 0.0  # e_c, the elevation the gain acts on, m
 
+    # ------------------------------------------------------------ the paddle's linear theory
+    def _height_to_stroke(self, k):
+        """H/S of the paddle at wavenumber k (8.2)."""
+        return float(linear_waves.piston_height_to_stroke(k * self.depth))
+
+    def _near_field(self, xs, period):
+        """E(x) of the paddle's evanescent modes (8.13)."""
+        return linear_waves.piston_near_field(xs, period, self.depth, g=self.g)
+
+    def _swl_stroke(self):
+        """The paddle's stroke at the still water level, m."""
+        return self.piston.stroke
+
     # ------------------------------------------------------------ design (8.16-8.17)
     def _wanted(self):
         """Gamma = 1 / mean_j(e^{i k x_j} - E(x_j)): eta_R at the gauge over the incoming
         wave at the face, in the absorbed state (8.16)."""
         xs = self.gauge_points
         period = 2.0 * math.pi / self.piston.omega
-        near = np.asarray(linear_waves.piston_near_field(xs, period, self.depth, g=self.g))
+        near = np.asarray(self._near_field(xs, period))
         return 1.0 / complex(np.mean(np.exp(1j * self.wavenumber * xs) - near))
 
     def _lowpass(self, w):
@@ -328,3 +356,27 @@ class AbsorbingPiston:
     def motion(self, t):
         x, u = self.piston.motion(t)
         return x + self.deviation + (t - self.t_step) * self.correction, u + self.correction
+
+
+class AbsorbingFlap(AbsorbingPiston):
+    """A flap with the piston's active absorption (8.7-8.17, 8.18), the correction taken at
+    the still water level: the controller works in the flap's displacement X and velocity U
+    there, with the flap's own transfer function H/S (flap_height_to_stroke) and
+    evanescent field (flap_near_field), and the flap turns by theta = theta_T + D / l at
+    the rate Omega_T + (u_c + u_d) / l, l = d - b its arm from the hinge to that level
+    (small angles: the correction is a few per cent of the stroke)."""
+
+    def _height_to_stroke(self, k):
+        return float(linear_waves.flap_height_to_stroke(k * self.depth, self.piston.hinge_height / self.depth))
+
+    def _near_field(self, xs, period):
+        return linear_waves.flap_near_field(xs, period, self.depth, self.piston.hinge_height, g=self.g)
+
+    def _swl_stroke(self):
+        return self.piston.stroke_at_swl
+
+    def motion(self, t):
+        theta, rate = self.piston.motion(t)
+        arm = self.depth - self.piston.hinge_height
+        return (theta + (self.deviation + (t - self.t_step) * self.correction) / arm,
+                rate + self.correction / arm)
