@@ -22,8 +22,10 @@ from conftest import csv_blocks
 
 ROOT = Path(__file__).resolve().parents[2]
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-# the profiles with committed runs (the default numerics' and the paper numerics' twins)
-PROFILES = [p for p in CONFIG["profiles"] if (ROOT / "results" / p / "cases").is_dir()]
+# the profiles whose results the project commits (the default numerics' and the paper
+# numerics' twins), where present; a local smoke run is not among them
+COMMITTED = ("quick", "paper", "quick_paper_numerics", "paper_paper_numerics")
+PROFILES = [p for p in COMMITTED if (ROOT / "results" / p / "cases").is_dir()]
 STUDY_TABLES = {"table4_floating_immersion": ("table4", "immersion"), "table5_energy_flux": ("table5", "immersion"),
                 "table6_fixed_vs_floating": ("table6", "immersion"), "table_length_study": ("table_length", "length"),
                 "table_density_study": ("table_density", "density")}
