@@ -10,6 +10,8 @@ profiles:
     numerics: {dx: 0.02}
     paper_numerics_profile: quick_paper_numerics
   smoke:                  # coarse and short: a test of the workflow, not of the physics
+    numerics_set: paper   # the case files' numerics: the default set's kernel and scheme would
+                          # make CI's smoke run about 2.3 times as long, for plumbing it tests alike
     numerics: {dx: 0.04}
     run: {duration: 1.2}
     output: {snapshot_times: [0.0]}
@@ -102,7 +104,7 @@ fixed_box:
     paper_paper_numerics: 0.046   # dx = 0.01 (4.6 %/m measured)
     quick: 0.014       # dx = 0.02, the default numerics (1.4 %/m measured, h = 2.5 dx)
     paper: 0.014       # dx = 0.01: not yet measured; dx = 0.02's
-    smoke: 0.019       # dx = 0.04 (1.9 %/m measured, h = 2.5 dx; a plumbing profile)
+    smoke: 0.045       # dx = 0.04, the paper's numerics (not measured; a plumbing profile)
 
 # validation case 2 (peng2013): steady periods of the RMSE table and the spectra (s)
 case2:
