@@ -140,18 +140,20 @@ spread:
     cfl0.199: {numerics: {cfl: 0.199}}
     cfl0.201: {numerics: {cfl: 0.201}}
   cases:    # per profile, study cases by name (the 700 kg/m3 case is in all three studies)
-    paper:  # what the conclusions turn on: lf/L 0.41 and 0.377, 700 and 550 kg/m3, and the fixed
-            # body at d1 = 0, where conclusion 2 puts the smallest Ht1 (8 runs, 1.6 h measured)
+    paper: &spread_paper  # what the conclusions turn on: lf/L 0.41 and 0.377, 700 and 550 kg/m3, and the
+            # fixed body at d1 = 0, where conclusion 2 puts the smallest Ht1 (8 runs, 1.6 h measured)
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
       - study_lf0.63_T1.0_d1_10cm_rho550_floating
       - study_lf0.58_T1.0_d1_10cm_rho700_floating
       - study_lf0.63_T1.0_d1_0cm_rho700_fixed
-    quick:  # the same and the 400 kg/m3 body: the whole density study (10 runs, about 16 min)
+    quick: &spread_quick  # the same and the 400 kg/m3 body: the whole density study (10 runs, about 16 min)
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
       - study_lf0.63_T1.0_d1_10cm_rho550_floating
       - study_lf0.58_T1.0_d1_10cm_rho700_floating
       - study_lf0.63_T1.0_d1_10cm_rho400_floating
       - study_lf0.63_T1.0_d1_0cm_rho700_fixed
+    paper_paper_numerics: *spread_paper   # the paper's numerics: the same cases
+    quick_paper_numerics: *spread_quick
     smoke:  # the plumbing (at dx = 0.04 the lines' limit, not the CFL number, holds the time
             # step, so the two replicas come out equal; the table says so)
       - study_lf0.63_T1.0_d1_10cm_rho700_floating
