@@ -17,10 +17,11 @@ import pandas as pd
 
 from sphtank.output.netcdf import write_text
 
-# (table, key columns, quantities, reference column prefix or name, whose reference it is);
-# a quantity's own column is sph_<q> where the table has one, else <q>
+# (table, key columns, quantities, reference: a column prefix (ending "_"), a column name or
+# a number for every row, whose reference it is); a quantity's own column is sph_<q> where
+# the table has one, else <q>
 COMPARED = (
-    ("fixed_box_pressure", ("probe",), ("ratio",), None, "Mei & Black = 1"),
+    ("fixed_box_pressure", ("probe",), ("ratio",), 1.0, "Mei & Black = 1"),
     ("fixed_box_pressure", ("quantity",), ("sph",), "theory", "Mei & Black"),
     ("table4_floating_immersion", ("d1_cm",), ("Hr_cm", "Ht1_cm", "Ht2_cm", "Ct1"), "paper_", "paper"),
     ("table5_energy_flux", ("d1_cm",), ("E_reflected", "E_transmitted", "E_loss"), "paper_", "paper"),
@@ -55,8 +56,11 @@ def _values(frame, keys, quantity):
 
 
 def _references(frame, keys, quantity, ref):
+    """{row label: reference value} (see COMPARED)."""
     if ref is None:
         return {}
+    if isinstance(ref, float):
+        return dict.fromkeys(_labels(frame, keys), ref)
     col = f"{ref}{quantity}" if ref.endswith("_") else ref
     if col not in frame.columns:
         return {}
@@ -87,8 +91,6 @@ def compare(ours_dir: Path, twin_dir: Path | None) -> tuple[pd.DataFrame, dict]:
             mine = _values(ours, keys, q)
             theirs = _values(twin, keys, q) if twin is not None else {}
             refs = _references(ours, keys, q, ref)
-            if whose == "Mei & Black = 1":
-                refs = {k: 1.0 for k in mine}
             for label, value in mine.items():
                 rows.append({"table": stem, "row": label, "quantity": q,
                              "reference": whose or "", "reference_value": refs.get(label, np.nan),

@@ -10,6 +10,7 @@ import numpy as np
 
 from sphtank.scenes import geometry
 from sphtank.scenes.load import Scene
+from sphtank.scenes.moorings import spring_step_bounds
 from sphtank.theory.eos import hydrostatic_density
 
 WALL_LAYERS = 2  # the paper's (h = 1.5 dx); wall_layers() adds layers for wider kernels
@@ -273,27 +274,13 @@ def estimate(scene: Scene) -> dict:
     total = int(max(fluid, 0) + walls + paddle_n + bodies)
     dt = dt_cfl = n.cfl * n.h / scene.c0
     limit = "the CFL number on c0"
-    f = n.spring_step_fraction
     for b in scene.bodies:  # the bounds of solver.bodies.RigidBodies (method.md 7.8)
         if not b.is_free:
             continue
         lines = [ml for ml in scene.moorings if ml.body == b.name]
-        k = sum(ml.stiffness for ml in lines)
-        if k > 0 and f * math.sqrt(b.mass / k) < dt:
-            dt = f * math.sqrt(b.mass / k)
-            limit = f"body {b.name!r}'s lines (dt <= {f:g} sqrt(M / sum k), M = {b.mass:.4g} kg/m, sum k = {k:.4g} N/m2)"
-        g = b.center_of_gravity
-        kr = sum(ml.stiffness * ((ml.fairlead[0] - g[0]) ** 2 + (ml.fairlead[1] - g[1]) ** 2) for ml in lines)
-        if kr > 0 and "roll" in b.dofs and f * math.sqrt(b.inertia / kr) < dt:
-            dt = f * math.sqrt(b.inertia / kr)
-            limit = (f"body {b.name!r}'s lines in roll (dt <= {f:g} sqrt(I_G / sum k r^2), I_G = {b.inertia:.4g} "
-                     f"kg m2/m, sum k r^2 = {kr:.4g} N)")
-        _, rig_k, _, extra = b.rig_constants()
-        for d, name in enumerate(("sway", "heave", "roll")):
-            m = (b.mass, b.mass, b.inertia)[d] + extra[d]
-            if rig_k[d] > 0 and name in b.dofs and f * math.sqrt(m / rig_k[d]) < dt:
-                dt = f * math.sqrt(m / rig_k[d])
-                limit = f"body {b.name!r}'s rig in {name} (dt <= {f:g} sqrt(M / k))"
+        for bound, what in spring_step_bounds(b, lines, n.spring_step_fraction):
+            if bound < dt:
+                dt, limit = bound, f"body {b.name!r}'s {what}"
     snaps = len(scene.output.snapshot_times)
     return {"particles": total, "memory_bytes": total * (MODEL_BYTES + snaps * SNAPSHOT_BYTES),
             "dt": dt, "dt_cfl": dt_cfl, "steps": int(math.ceil((scene.run.duration + n.relaxation_time) / dt)),

@@ -65,3 +65,30 @@ def solve_pretensions(fairleads, anchors, fixed, cog, net_vertical, buoyancy_mom
 
 
 __all__ = ["anchor_on_bed", "solve_pretensions", "PretensionError"]
+
+
+def spring_step_bounds(body, lines, fraction):
+    """The time-step bounds (7.8) a free body's springs set, [(dt s, what)]: its lines
+    dt <= f sqrt(M / sum k), in roll dt <= f sqrt(I_G / sum k |r_f - R_G|^2), and each rig
+    spring dt <= f sqrt(M_d / k_d) on its degree of freedom (M_d with the rig's extra
+    mass), f = fraction.  body: scenes.Body (free); lines: its Moorings.  The one rule of
+    solver.bodies.RigidBodies and of the run estimate (lattice.estimate)."""
+    out = []
+    k = np.array([ml.stiffness for ml in lines], dtype=float)
+    k_sum = k.sum()
+    if k_sum > 0:
+        out.append((fraction * math.sqrt(body.mass / k_sum),
+                    f"lines (dt <= {fraction:g} sqrt(M / sum k), M = {body.mass:.4g} kg/m, sum k = {k_sum:.4g} N/m2)"))
+    if lines and "roll" in body.dofs:
+        r = np.array([ml.fairlead for ml in lines], dtype=float).reshape(-1, 2) - np.asarray(body.center_of_gravity)
+        kr = float((k * np.sum(r**2, axis=1)).sum())
+        if kr > 0:
+            out.append((fraction * math.sqrt(body.inertia / kr),
+                        f"lines in roll (dt <= {fraction:g} sqrt(I_G / sum k r^2), I_G = {body.inertia:.4g} "
+                        f"kg m2/m, sum k r^2 = {kr:.4g} N)"))
+    _, rig_k, _, extra = body.rig_constants()
+    for d, name in enumerate(("sway", "heave", "roll")):
+        if rig_k[d] > 0 and name in body.dofs:
+            m = (body.mass, body.mass, body.inertia)[d] + extra[d]
+            out.append((fraction * math.sqrt(m / rig_k[d]), f"rig in {name} (dt <= {fraction:g} sqrt(M / k))"))
+    return out

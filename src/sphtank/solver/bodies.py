@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 
+from sphtank.scenes.moorings import spring_step_bounds
 from sphtank.solver.kernels.body import (body_accelerations, line_loads, moving_body_loads, place_body_particles,
                                          rig_loads)
 from sphtank.solver.kinds import BODY
@@ -66,7 +67,8 @@ class RigidBodies:
         self._line_loads = np.zeros((nb, 3))  # (Fx, Fy, M about G) of the lines and rigs on each body
         # rigs (6.10): springs and dampers per dof at a point in body axes, extra mass per dof
         rigs = [scene.bodies[k].rig_constants() for k in self.members]
-        self.rig_local = np.array([r[0] for r in rigs], dtype=float).reshape(nb, 2) - self.q0[:, :2]
+        self.rig_point0 = np.array([r[0] for r in rigs], dtype=float).reshape(nb, 2)  # P at the start, m
+        self.rig_local = self.rig_point0 - self.q0[:, :2]
         self.rig_k = np.array([r[1] for r in rigs], dtype=float).reshape(nb, 3)
         self.rig_c = np.array([r[2] for r in rigs], dtype=float).reshape(nb, 3)
         self.has_rig = bool(np.any(self.rig_k) or np.any(self.rig_c))
@@ -74,20 +76,11 @@ class RigidBodies:
         extra = np.array([r[3] for r in rigs], dtype=float).reshape(nb, 3)
         self.dof_mass = np.column_stack([self.mass + extra[:, 0], self.mass + extra[:, 1],
                                          self.inertia + extra[:, 2]]).reshape(nb, 3)
-        # the stiffest line limits the step: dt <= f sqrt(M / k) per body (f = 0.1 unless the scene says)
-        self.dt_limit = math.inf
-        f = scene.numerics.spring_step_fraction
-        for s in range(nb):
-            for d in range(3):  # a rig's spring: the same bound on its dof's own mass
-                if self.rig_k[s, d] > 0 and self.free[s, d]:
-                    self.dt_limit = min(self.dt_limit, f * math.sqrt(self.dof_mass[s, d] / self.rig_k[s, d]))
-            k_sum = self.line_k[self.line_body == s].sum()
-            if k_sum > 0:
-                self.dt_limit = min(self.dt_limit, f * math.sqrt(self.mass[s] / k_sum))
-                r2 = np.sum(self.line_local[self.line_body == s] ** 2, axis=1)
-                kr = float((self.line_k[self.line_body == s] * r2).sum())
-                if kr > 0 and self.free[s, 2]:
-                    self.dt_limit = min(self.dt_limit, f * math.sqrt(self.inertia[s] / kr))
+        # the stiffest line or rig spring limits the step (scenes.moorings.spring_step_bounds, 7.8)
+        self.dt_limit = min((dt for k in self.members
+                             for dt, _ in spring_step_bounds(scene.bodies[k],
+                                                             [ml for ml in lines if ml.body == scene.bodies[k].name],
+                                                             scene.numerics.spring_step_fraction)), default=math.inf)
         self.index = np.zeros(0, dtype=np.int64)
         self.slot = np.zeros(0, dtype=np.int64)
         self.refresh_index(particles)
@@ -116,7 +109,7 @@ class RigidBodies:
         if self.has_rig:
             if not self.has_lines:
                 self._line_loads[:, :] = 0.0
-            rig_loads(self.q, self.v, self.q0, self.rig_local, self.rig_k, self.rig_c, self.rig_load)
+            rig_loads(self.q, self.v, self.q0, self.rig_point0, self.rig_local, self.rig_k, self.rig_c, self.rig_load)
             self._line_loads += self.rig_load
         return self._line_loads
 
@@ -181,7 +174,7 @@ class RigidBodies:
         return None
 
     # ------------------------------------------------------------ checkpoints
-    STATE = ("q", "v", "q_o", "v_o", "v_previous", "acc", "loads", "tension", "rig_load")
+    STATE = ("q", "v", "q_o", "v_o", "v_previous", "acc", "loads", "tension")
 
     def state(self):
         return {k: getattr(self, k).copy() for k in self.STATE}

@@ -163,28 +163,23 @@ def make(wm, depth, g, h=None):
     length, spaces the absorption gauge's points."""
     if wm.motion_file is not None:
         return FromFile(wm.motion_file)
-    ab = wm.absorption
-    absorbing = ab is not None and ab.get("enabled", False)
     if wm.type == "flap":
-        flap = Flap.for_wave(wm.wave_height, wm.wave_period, depth, g, hinge_height=wm.hinge_height,
-                             ramp_periods=wm.ramp_periods, stroke=wm.stroke, phase=wm.phase,
-                             stroke_height=wm.stroke_height, ramp_shape=wm.ramp_shape, periods=wm.periods)
-        if not absorbing:
-            return flap
-        return AbsorbingFlap(flap, depth, g, gauge_points=gauge_points(ab["gauge_offset"], ab["gauge_width"], h),
-                             controller=ab["controller"], gain=ab["gain"], drift_periods=ab["drift_periods"],
-                             limit_acceleration=ab["limit_acceleration"], bandwidth=ab["bandwidth"],
-                             filter_order=ab["filter_order"], filter_cutoff=ab["filter_cutoff"])
-    piston = Piston.for_wave(wm.wave_height, wm.wave_period, depth, g, ramp_periods=wm.ramp_periods,
-                             second_order=wm.second_order, stroke=wm.stroke, phase=wm.phase,
-                             periods=wm.periods, ramp_shape=wm.ramp_shape)
-    if not absorbing:
-        return piston
-    return AbsorbingPiston(piston, depth, g, gauge_points=gauge_points(ab["gauge_offset"], ab["gauge_width"], h),
-                           controller=ab["controller"], gain=ab["gain"], drift_periods=ab["drift_periods"],
-                           limit_acceleration=ab["limit_acceleration"], bandwidth=ab["bandwidth"],
-                           filter_order=ab["filter_order"], filter_cutoff=ab["filter_cutoff"],
-                           second_order=wm.second_order)
+        paddle = Flap.for_wave(wm.wave_height, wm.wave_period, depth, g, hinge_height=wm.hinge_height,
+                               ramp_periods=wm.ramp_periods, stroke=wm.stroke, phase=wm.phase,
+                               stroke_height=wm.stroke_height, ramp_shape=wm.ramp_shape, periods=wm.periods)
+        absorber, order = AbsorbingFlap, {}
+    else:
+        paddle = Piston.for_wave(wm.wave_height, wm.wave_period, depth, g, ramp_periods=wm.ramp_periods,
+                                 second_order=wm.second_order, stroke=wm.stroke, phase=wm.phase,
+                                 periods=wm.periods, ramp_shape=wm.ramp_shape)
+        absorber, order = AbsorbingPiston, {"second_order": wm.second_order}
+    ab = wm.absorption
+    if ab is None or not ab.get("enabled", False):
+        return paddle
+    return absorber(paddle, depth, g, gauge_points=gauge_points(ab["gauge_offset"], ab["gauge_width"], h),
+                    controller=ab["controller"], gain=ab["gain"], drift_periods=ab["drift_periods"],
+                    limit_acceleration=ab["limit_acceleration"], bandwidth=ab["bandwidth"],
+                    filter_order=ab["filter_order"], filter_cutoff=ab["filter_cutoff"], **order)
 
 
 def gauge_points(offset, width, h):
@@ -260,7 +255,7 @@ class AbsorbingPiston:
         self.filter_order = int(filter_order) if self.resonant else 0
         self.filter_time = 1.0 / (filter_cutoff * omega)
         # the resonator's output a (2 zeta / w) y' - b 2 zeta y is (a + i b) x at w (8.16)
-        c = self._wanted() / (self._lowpass(omega) * self._drift(omega)) if self.resonant else 1.0
+        c = self._wanted(near) / (self._lowpass(omega) * self._drift(omega)) if self.resonant else 1.0
         self.alpha, self.beta = float(c.real), float(c.imag)
         self.stages = np.zeros(max(self.filter_order, 1))  # the low-pass stages, m
         self.resonator = np.zeros(2)  # y (m) and its rate y' (m/s)
@@ -284,13 +279,10 @@ class AbsorbingPiston:
         return self.piston.stroke
 
     # ------------------------------------------------------------ design (8.16-8.17)
-    def _wanted(self):
+    def _wanted(self, near):
         """Gamma = 1 / mean_j(e^{i k x_j} - E(x_j)): eta_R at the gauge over the incoming
-        wave at the face, in the absorbed state (8.16)."""
-        xs = self.gauge_points
-        period = 2.0 * math.pi / self.piston.omega
-        near = np.asarray(self._near_field(xs, period))
-        return 1.0 / complex(np.mean(np.exp(1j * self.wavenumber * xs) - near))
+        wave at the face, in the absorbed state (8.16); near: E at the gauge's points."""
+        return 1.0 / complex(np.mean(np.exp(1j * self.wavenumber * self.gauge_points) - near))
 
     def _lowpass(self, w):
         return (1.0 + 1j * w * self.filter_time) ** (-self.filter_order)

@@ -97,22 +97,18 @@ def line_loads(q, v, line_body, line_local, line_anchor, line_l0, line_t0, line_
 
 
 @njit(cache=True)
-def rig_loads(q, v, q0, rig_local, rig_k, rig_c, out):
-    """A rig's loads on each body (docs/method.md 6.10): its point P, rig_local[s] from G at
-    the start, at R_G + Rot(theta) rig_local moving at V + Omega x (r_P - R_G); sway
-    F_x = -k_x (x_P - x_P0) - c_x u_P, heave F_y = -k_y (y_P - y_P0) - c_y w_P, roll
-    M = -k_r theta - c_r Omega plus (r_P - R_G) x F.  out[s] = (Fx, Fy, M about G)."""
+def rig_loads(q, v, q0, point0, rig_local, rig_k, rig_c, out):
+    """A rig's loads on each body (docs/method.md 6.10): its point P, at point0[s] at the
+    start and rig_local[s] from G there, at R_G + Rot(theta) rig_local moving at V + Omega x
+    (r_P - R_G); sway F_x = -k_x (x_P - x_P0) - c_x u_P, heave F_y = -k_y (y_P - y_P0) -
+    c_y w_P, roll M = -k_r theta - c_r Omega plus (r_P - R_G) x F.  out[s] = (Fx, Fy, M about G)."""
     for s in range(q.shape[0]):
         c = math.cos(q[s, 2])
         sn = math.sin(q[s, 2])
         rx = c * rig_local[s, 0] - sn * rig_local[s, 1]
         ry = sn * rig_local[s, 0] + c * rig_local[s, 1]
-        cr = math.cos(q0[s, 2])
-        sr = math.sin(q0[s, 2])
-        x0 = q0[s, 0] + cr * rig_local[s, 0] - sr * rig_local[s, 1]
-        y0 = q0[s, 1] + sr * rig_local[s, 0] + cr * rig_local[s, 1]
-        fx = -rig_k[s, 0] * (q[s, 0] + rx - x0) - rig_c[s, 0] * (v[s, 0] - v[s, 2] * ry)
-        fy = -rig_k[s, 1] * (q[s, 1] + ry - y0) - rig_c[s, 1] * (v[s, 1] + v[s, 2] * rx)
+        fx = -rig_k[s, 0] * (q[s, 0] + rx - point0[s, 0]) - rig_c[s, 0] * (v[s, 0] - v[s, 2] * ry)
+        fy = -rig_k[s, 1] * (q[s, 1] + ry - point0[s, 1]) - rig_c[s, 1] * (v[s, 1] + v[s, 2] * rx)
         out[s, 0] = fx
         out[s, 1] = fy
         out[s, 2] = -rig_k[s, 2] * (q[s, 2] - q0[s, 2]) - rig_c[s, 2] * v[s, 2] + rx * fy - ry * fx
