@@ -422,6 +422,16 @@ def cmd_bench(args):
     if args.features:
         result = feature_benchmark(args.cases, steps=args.steps, dx=0.02, repeats=args.repeats)
         path = Path(args.out if args.out != DEFAULT_BENCH else "results/benchmark/features.json")
+    elif args.pysph:
+        from sphtank.benchmarks.engine import PYSPH_COMMAND, PYSPH_SETTINGS, pysph_comparison
+        from sphtank.provenance import provenance
+
+        rounds = pysph_comparison(args.cases, threads=2, repeats=args.repeats, python=args.pysph_python)
+        prov = provenance()
+        prov.pop("scene_yaml", None)
+        result = {"benchmark": "pysph_dam_break", "settings": PYSPH_SETTINGS, "pysph_command": PYSPH_COMMAND,
+                  "rounds": rounds, "provenance": prov}
+        path = Path(args.out if args.out != DEFAULT_BENCH else "results/benchmark/pysph_dam_break.json")
     else:
         result = engine_benchmark(args.cases, args.results, steps=args.steps, quick=args.quick, repeats=args.repeats)
         path = Path(args.out)
@@ -453,7 +463,8 @@ the same command resumes an interrupted run; --force starts it again""",
     "bench": """examples:
   sphtank bench
   sphtank bench --quick --steps 50 --out runs/bench/engine.json
-  sphtank bench --features""",
+  sphtank bench --features
+  sphtank bench --pysph --pysph-python ~/pysph-env/bin/python""",
 }
 
 
@@ -521,6 +532,12 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--features", action="store_true",
                    help="feature cost: the case-2 tank with and without damping zone, fixed, free and "
                         "moored body (dx = 0.02) -> results/benchmark/features.json")
+    p.add_argument("--pysph", action="store_true",
+                   help="the dam break at PySPH's settings (dx = 0.01, h = 1.3 dx, c0 = 62.6 m/s, CFL 0.3, "
+                        "0.25 s, 2 threads), and PySPH's dam_break_2d beside it where PySPH is installed, "
+                        "in alternating rounds -> results/benchmark/pysph_dam_break.json")
+    p.add_argument("--pysph-python", default=None,
+                   help="the Python interpreter that has PySPH (default: this one)")
     p.add_argument("--out", default=DEFAULT_BENCH)
     p.add_argument("--cases", default="config/cases", help="the base scenes (default: config/cases of the checkout)")
     p.add_argument("--results", default="results",

@@ -86,7 +86,7 @@ def test_outputs_land_exactly_on_their_times(load_case, tmp_path):
     sim.run()
     run = xr.open_dataset(tmp_path / "run.nc", engine="netcdf4")
     np.testing.assert_allclose(run.time.values, np.arange(9) * 0.0125, atol=1e-12)
-    # the dt recorded is the stable step (7.8-7.11), not the one shortened to land on the
+    # the dt recorded is the stable step (7.8-7.10), not the one shortened to land on the
     # output time: at rest the acoustic limit C_CFL h / c, within 5 % of C_CFL h / c0
     n = scene.numerics
     c0 = n.sound_speed_coefficient * np.sqrt(scene.fluid.gravity * scene.water.depth)
@@ -180,7 +180,7 @@ def test_neighbour_lists_hold_exactly_the_pairs_within_the_reach(load_case, star
     p = m.particles
     assert m.nbr.shape[1] > m.nbr_count.max()
     tree = cKDTree(np.c_[p.x, p.y])
-    reach = np.sqrt(m._reach2)
+    reach = m.list_reach
     for i in range(p.n):
         cnt = m.nbr_count[i]
         got = m.nbr[i, :cnt]
@@ -192,6 +192,51 @@ def test_neighbour_lists_hold_exactly_the_pairs_within_the_reach(load_case, star
         assert m.near_boundary[i] == (p.kind[i] == FLUID and np.any(kinds != FLUID))
         padded = min(-(-cnt // LIST_PAD) * LIST_PAD, m.nbr.shape[1])
         assert np.all(m.nbr[i, cnt:padded] == i)
+
+
+def test_lists_keep_every_pair_within_2h_between_re_sorts_of_a_fast_surge(load_case):
+    """The re-sort policy (method.md 7.12-7.13) in a dam break, the fastest flow the project
+    runs: at every step the lists of the last sort hold every pair now within 2h (a k-d tree
+    over the current positions), while the skin grows past its lower bound with the surge and
+    a re-sort comes every several steps."""
+    from sphtank.solver.model import SKIN_MAX, SKIN_MIN
+
+    scene = scenes.replace(load_case("dam_break"), numerics={"dx": 0.04}, output={"snapshot_times": []})
+    m = Model(scene)
+    while m.time < 0.3:  # the surge under way (front near 2 sqrt(g H) t)
+        m.advance(m.prepare())
+    sorts, steps = m.sorts, m.steps
+    skins = []
+    for _ in range(60):
+        m.prepare()
+        skins.append(m.skin / m.h)
+        p = m.particles
+        pairs = cKDTree(np.c_[p.x, p.y]).query_pairs(2 * m.h * (1 - 1e-9), output_type="ndarray")
+        listed = np.zeros(len(pairs), dtype=bool)
+        for k, (i, j) in enumerate(pairs):
+            listed[k] = j in m.nbr[i, :m.nbr_count[i]]
+        assert listed.all(), f"{np.count_nonzero(~listed)} pairs within 2h missing at step {m.steps}"
+        m.advance(m.stable_dt)
+    assert SKIN_MIN < max(skins) <= SKIN_MAX
+    assert (m.steps - steps) / (m.sorts - sorts) > 3
+
+
+def test_the_list_skin_minimises_the_cost_model():
+    """list_skin (7.13) against the cost model it solves, k (1 + s/2h)^2 + REBUILD_COST 2u/s
+    per step: no skin 10 % either side costs less; and its bounds."""
+    from sphtank.solver.model import REBUILD_COST, SKIN_MAX, SKIN_MIN, list_skin
+
+    h = 0.013
+    for u, k in ((3e-4, 1), (5e-4, 2), (1e-3, 2)):
+        s = list_skin(u, h, k)
+        assert SKIN_MIN * h < s < SKIN_MAX * h
+
+        def cost(s):
+            return k * (1 + s / (2 * h)) ** 2 + REBUILD_COST * 2 * u / s
+
+        assert cost(s) <= min(cost(0.9 * s), cost(1.1 * s))
+    assert list_skin(0.0, h, 2) == SKIN_MIN * h
+    assert list_skin(1.0, h, 1) == SKIN_MAX * h
 
 
 def test_a_run_records_the_commit_it_started_from(load_case, tmp_path, monkeypatch):

@@ -102,7 +102,7 @@ def test_shift_along_a_flat_free_surface_and_every_shift_bounded(load_case):
     assert d.max() > 0.049 * DX  # the bound is what holds them
     free = _model(load_case, max_shift=0.05, surface_threshold=1e-6)  # no projection: up and out
     fp = free.particles
-    fp.x[:], fp.y[:] = p.x, p.y
+    fp.f[:], fp.i[:] = p.f, p.i  # every row: m's re-sort has reordered its particles
     free.sort()
     fsx, fsy, _ = _shifts(free, 50.0 * free.h * free.h)
     ftop = (fp.kind == 0) & (fp.y > 0.6 - DX) & (fp.x > 3 * m.h) & (fp.x < 1.0 - 3 * m.h)

@@ -87,8 +87,78 @@ def measure(scene, steps, threads):
     }
 
 
-WORKFLOW_CASES = (("paper", "peng2013"), ("paper", "fixed_box"),
-                  ("paper", "study_lf0.63_T1.0_d1_10cm_rho700_floating"), ("quick", "peng2013"))
+WORKFLOW_CASES = tuple((profile, case) for profile in ("paper", "paper_paper_numerics")
+                       for case in ("peng2013", "fixed_box", "study_lf0.63_T1.0_d1_10cm_rho700_floating")) + \
+    (("quick", "peng2013"), ("quick_paper_numerics", "peng2013"))
+
+# PySPH's dam_break_2d example (PySPH 1.0b2: Koshizuka & Oka's column, 1 m x 2 m in a 4 m
+# tank) at its own settings, for a side-by-side timing: dx = 0.01 m, h = 1.3 dx,
+# c0 = 10 sqrt(2 g H) = 62.6 m/s (H = 2 m), CFL 0.3, 0.25 s; the rest is dam_break.yaml's
+PYSPH_SETTINGS = {"numerics": {"dx": 0.01, "h_over_dx": 1.3, "sound_speed_coefficient": 10.0 * 2.0 ** 0.5,
+                               "cfl": 0.3}, "run": {"duration": 0.25}, "output": {"snapshot_times": []}}
+PYSPH_COMMAND = ("{python} -m pysph.examples.dam_break_2d --openmp --dx 0.01 --tf 0.25 "
+                 "--disable-output -d {out}")
+
+
+def timed_run(scene, threads):
+    """Wall time of a whole run of the scene's run.duration (the model's time loop with its
+    re-sorts, no outputs), after a first model has compiled the kernels; a result row."""
+    numba.set_num_threads(threads)
+    warm = Model(scene)
+    warm.advance(warm.prepare())
+    model = Model(scene)
+    duration = scene.run.duration
+    t0 = time.perf_counter()
+    while model.time < duration - 1e-12:
+        model.advance(min(model.prepare(), duration - model.time))
+    wall = time.perf_counter() - t0
+    n = scene.numerics
+    return {"case": scene.name, "dx_m": n.dx, "h_over_dx": n.h_over_dx, "c0_m_s": round(scene.c0, 2),
+            "cfl": n.cfl, "integrator": n.integrator, "threads": threads, "particles": int(model.particles.n),
+            "simulated_s": duration, "steps": model.steps, "sorts": model.sorts,
+            "steps_per_sort": round(model.steps / max(model.sorts, 1), 2), "wall_s": round(wall, 3),
+            "ms_per_step": round(1e3 * wall / model.steps, 4), "final_skin_over_h": round(model.skin / model.h, 3)}
+
+
+def pysph_wall(threads, python=None):
+    """Wall time (s) of PySPH's dam_break_2d at PYSPH_SETTINGS on `threads` OpenMP threads,
+    after a first run that compiles it; None where `python` (default: this interpreter)
+    cannot import pysph."""
+    import os
+    import subprocess
+    import sys
+    import tempfile
+
+    python = python or sys.executable
+    if subprocess.run([python, "-c", "import pysph"], capture_output=True).returncode != 0:
+        return None
+    env = {**os.environ, "OMP_NUM_THREADS": str(threads)}
+    with tempfile.TemporaryDirectory() as out:
+        cmd = PYSPH_COMMAND.format(python=python, out=out).split()
+        subprocess.run(cmd, env=env, check=True, capture_output=True)  # compiles
+        t0 = time.perf_counter()
+        subprocess.run(cmd, env=env, check=True, capture_output=True)
+        return time.perf_counter() - t0
+
+
+def pysph_comparison(cases, threads=2, repeats=2, python=None):
+    """The dam break at PySPH's settings, sphtank and (where it is installed) PySPH in
+    alternating rounds on the same machine: each round's wall times and their ratio."""
+    scene = scenes.load(Path(cases) / "dam_break.yaml", PYSPH_SETTINGS)
+    rounds = []
+    for _ in range(repeats):
+        row = timed_run(scene, threads)
+        row["pysph_wall_s"] = pysph_wall(threads, python)
+        if row["pysph_wall_s"] is not None:
+            row["pysph_wall_s"] = round(row["pysph_wall_s"], 3)
+            row["pysph_over_sphtank"] = round(row["pysph_wall_s"] / row["wall_s"], 2)
+        rounds.append(row)
+        pysph = (f"; PySPH {row['pysph_wall_s']:.1f} s, {row['pysph_over_sphtank']:.1f} times as long"
+                 if row["pysph_wall_s"] is not None else "; PySPH not installed")
+        print(f"dam break at PySPH's settings (c0 {row['c0_m_s']} m/s, CFL {row['cfl']}, h = {row['h_over_dx']} dx, "
+              f"{row['threads']} threads): {row['particles']} particles, {row['steps']} steps, {row['sorts']} re-sorts, "
+              f"{row['wall_s']:.2f} s{pysph}")
+    return rounds
 
 
 def workflow_runs(results, cases=WORKFLOW_CASES):

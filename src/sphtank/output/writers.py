@@ -169,7 +169,7 @@ class TimeSeriesWriter:
                 "coverage": (("time", "probe"), cov,
                              {"units": "1", "long_name": "fluid kernel coverage sum V_j W at the probe (1 wet, 0 dry)"}),
                 "step": ("time", np.array(r["step"], dtype=np.int64), {"units": "1", "long_name": "step number"}),
-                "dt": ("time", np.array(r["dt"]), {"units": "s", "long_name": "stable time step of the last step (7.8-7.11; the step landing on an output time is shortened to it)"}),
+                "dt": ("time", np.array(r["dt"]), {"units": "s", "long_name": "stable time step of the last step (7.8-7.10; the step landing on an output time is shortened to it)"}),
                 "fluid_mass": ("time", np.array(r["mass"]), {"units": "kg m-1", "long_name": "fluid mass per unit width"}),
                 "kinetic_energy": ("time", np.array(r["ke"]), {"units": "J m-1", "long_name": "fluid kinetic energy per unit width"}),
                 "potential_energy": ("time", np.array(r["pe"]), {"units": "J m-1", "long_name": "fluid potential energy about the bed per unit width"}),

@@ -1,4 +1,4 @@
-"""Time-stepping schemes (method.md 7.1-7.7) and the variable time step (7.8-7.11).
+"""Time-stepping schemes (method.md 7.1-7.7) and the variable time step (7.8-7.10).
 
 Each scheme is a recipe over the rate evaluation ``model.evaluate()``: the whole
 step of each is readable in one method below.  Free rigid bodies (bodies.py) are advanced

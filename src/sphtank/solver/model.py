@@ -18,7 +18,7 @@ from sphtank.solver.bodies import RigidBodies
 from sphtank.scenes import Scene
 from sphtank.solver.kernels import wendland
 from sphtank.solver.kernels.boundary import FORMS, MDBC, Ghosts, correct_boundary_density, mdbc_density
-from sphtank.solver.kernels.cells import permute_rows, sort_by_cell
+from sphtank.solver.kernels.cells import largest_displacement, permute_rows, sort_by_cell
 from sphtank.solver.kernels.damping import damp_velocities, settle_fluid
 from sphtank.solver.kernels.eos import update_pressure
 from sphtank.solver.kernels.interpolate import Field, surface_elevation
@@ -32,7 +32,29 @@ from sphtank.solver.kernels.rates import (DIFFUSION_FORMS, LIST_PAD, N_BSUM, Cel
                                           step_limits)
 from sphtank.solver.particles import Particles
 
-SKIN = 0.1  # cell list skin in units of h: re-sort when particles may have moved skin/2
+# The neighbour lists' skin (method.md 7.12), in units of h: the lists hold every pair within
+# 2h + skin and are rebuilt (a re-sort) when a particle may have moved skin/2.  Chosen at each
+# re-sort from the displacement per step measured since the last one, between these bounds.
+SKIN_MIN = 0.1  # waves (a re-sort every 13-45 steps) want less; below this a re-sort would
+                # come every few steps in a fast surge for a saving of at most 2 % (docs/performance.md)
+SKIN_MAX = 0.4  # the cells are sized for it; longer lists fall out of the caches (the dam break
+                # at h = 1.3 dx: 0.3 h took 0.64 of 0.1 h's time, 0.5 h 0.75, 0.8 h 1.18)
+# What one re-sort (cell sort, permutation, lists) costs in rate evaluations: 2.6 at
+# h = 1.3 dx without diffusion, 1.2 at h = 2.5 dx with it (measured on 2 threads); the
+# chosen skin varies as its square root
+REBUILD_COST = 2.0
+
+
+def list_skin(step_move: float, h: float, evaluations: int) -> float:
+    """The skin s (m) that minimises the cost per step of the rate evaluations, which grows as
+    the list's area (1 + s/2h)^2, plus the re-sorts, one every s / (2 u) steps for a
+    displacement u (m) per step:  s^2 (1 + s/2h) = 2 REBUILD_COST u h / evaluations   (7.13),
+    within [SKIN_MIN h, SKIN_MAX h]."""
+    rhs = 2.0 * REBUILD_COST * step_move * h / evaluations
+    s = math.sqrt(rhs)
+    for _ in range(3):  # fixed point of s = sqrt(rhs / (1 + s/2h)), from below
+        s = math.sqrt(rhs / (1.0 + 0.5 * s / h))
+    return min(max(s, SKIN_MIN * h), SKIN_MAX * h)
 
 
 def pair_constants(scene: Scene, skin: float):
@@ -79,8 +101,8 @@ class Model:
         n = p.n
         h = num.h
         self.h = h
-        self.skin = SKIN * h
-        self.const, self.bounds = pair_constants(scene, self.skin)
+        self.skin = SKIN_MIN * h  # the skin of the current lists (list_skin at each re-sort), m
+        self.const, self.bounds = pair_constants(scene, SKIN_MAX * h)
         ncells = self.const.ncx * self.const.ncy
         self._renormalised = num.density_diffusion > 0.0 and num.density_diffusion_form == "antuono"
         # buffers, allocated once
@@ -109,7 +131,11 @@ class Model:
         self.nbr = np.zeros((n, 32), dtype=np.int32)  # widened at a sort if too narrow
         self.nbr_count = np.zeros(n, dtype=np.int64)
         self.nbr_moving = np.zeros(n, dtype=np.int64)
-        self._reach2 = (2.0 * h + self.skin) ** 2
+        # the positions at the last sort (in the sorted order), whose distance to the current
+        # ones decides the next re-sort (7.12)
+        self.x_sorted = np.zeros(n)
+        self.y_sorted = np.zeros(n)
+        self.steps_at_sort = 0
         self.form = FORMS[num.boundary_correction.form]
         # modified DBC (5.8-5.10): each kind's turn of the ghost offsets from their reference
         # pose (walls and a piston never turn; a flap and the bodies do), updated with the
@@ -143,10 +169,10 @@ class Model:
         self.steps = 0
         self.sorts = 0
         self.evaluations = 0
-        self._moved = math.inf  # bound on displacement since the last sort, m
+        self._moved = math.inf  # bound on any particle's displacement since the last sort, m
         self._last_step_move = 0.0
         self.last_dt = 0.0  # the step taken last (shortened where it lands on an output time), s
-        self.stable_dt = 0.0  # the stable step (7.8-7.11) prepare() found for it, s
+        self.stable_dt = 0.0  # the stable step (7.8-7.10) prepare() found for it, s
         self.limits = (0.0, 0.0, 0.0, 0.0)
         self.eos()
 
@@ -161,16 +187,22 @@ class Model:
         update_pressure(self.particles.rho, self.const, self.clip, self.pressure, self.p_over_rho2, self.cs)
 
     def sort(self):
-        """Sort particles by cell and rebuild the cell list."""
+        """Sort particles by cell, rebuild the cell list and the neighbour lists, the latter
+        with the skin that the displacement per step since the last sort asks for (7.12-7.13)."""
         p, const = self.particles, self.const
+        since = self.steps - self.steps_at_sort
+        if self.sorts > 0 and since > 0:
+            moved = largest_displacement(p.x, p.y, self.x_sorted, self.y_sorted)
+            self.skin = list_skin(moved / since, self.h, self.scheme.evaluations)
         cells = CellList(self.cell_of, self.cell_start, self.cell_fluid)
         sort_by_cell(p.x, p.y, p.kind, const, cells, self._order, self._counts)
         permute_rows(p.f, self._order, self._fscratch)
         permute_rows(p.i, self._order, self._iscratch)
         if self.bodies is not None:
             self.bodies.refresh_index(p)
+        reach2 = self.list_reach ** 2
         while True:
-            longest = build_neighbour_lists(p.x, p.y, p.kind, cells, const, self._reach2, self.neighbours(),
+            longest = build_neighbour_lists(p.x, p.y, p.kind, cells, const, reach2, self.neighbours(),
                                             self.near_boundary)
             if longest < self.nbr.shape[1]:   # complete only below the width
                 break
@@ -178,8 +210,16 @@ class Model:
             self.nbr = np.zeros((p.n, width), dtype=np.int32)
         # per-particle derived arrays follow the particles (the clip flags just refreshed)
         self.eos()
+        self.x_sorted[:] = p.x
+        self.y_sorted[:] = p.y
+        self.steps_at_sort = self.steps
         self.sorts += 1
         self._moved = 0.0
+
+    @property
+    def list_reach(self) -> float:
+        """The reach of the current neighbour lists, 2h + skin (m)."""
+        return 2.0 * self.h + self.skin
 
     def neighbours(self) -> Neighbours:
         """The neighbour lists of the last sort (rates.Neighbours; nbr is re-allocated when widened)."""
@@ -204,7 +244,7 @@ class Model:
         self.evaluations += 1
 
     def _rates_and_dt(self) -> float:
-        """Rates at the current state, gravity on the fluid, and the stable dt (7.8-7.11),
+        """Rates at the current state, gravity on the fluid, and the stable dt (7.8-7.10),
         no longer than the stiffest mooring line allows."""
         self.evaluate()
         fmax, cmax, mumax, _ = self.add_gravity()
@@ -303,9 +343,15 @@ class Model:
 
     # ------------------------------------------------------------------ a step
     def prepare(self) -> float:
-        """Sort if the cell list may be stale, evaluate rates; return the stable dt (s)."""
-        if self._moved + 2.0 * self._last_step_move > 0.5 * self.skin:
-            self.sort()
+        """Sort if a particle may come within 2h of one outside its list in the coming step
+        (7.12), evaluate rates; return the stable dt (s)."""
+        margin = 2.0 * self._last_step_move  # the coming step's move, with room for it to grow
+        if self._moved + margin > 0.5 * self.skin:
+            # the running bound says maybe: measure (it then starts again from the measured value)
+            p = self.particles
+            self._moved = largest_displacement(p.x, p.y, self.x_sorted, self.y_sorted)
+            if self._moved + margin > 0.5 * self.skin:
+                self.sort()
         dt = self._rates_and_dt()
         if self.bodies is not None:
             self.accelerate_bodies()

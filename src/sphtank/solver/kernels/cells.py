@@ -83,3 +83,18 @@ def permute_rows(a, order, scratch):
     for k in prange(n):
         for f in range(nf):
             a[f, k] = scratch[f, k]
+
+
+@njit(cache=True)
+def largest_displacement(x, y, x_sorted, y_sorted):
+    """max_i |r_i - r_i at the last sort| (m): how far any particle (fluid, wall, paddle or
+    body) has moved since the neighbour lists were built (method.md 7.12).  A serial pass,
+    called only when the running bound says a re-sort may be due."""
+    d2 = 0.0
+    for i in range(x.shape[0]):
+        dx = x[i] - x_sorted[i]
+        dy = y[i] - y_sorted[i]
+        r2 = dx * dx + dy * dy
+        if r2 > d2:
+            d2 = r2
+    return np.sqrt(d2)

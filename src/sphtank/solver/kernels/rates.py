@@ -11,7 +11,7 @@ index mask and fast-math flags, which must stay together for the loops to vector
 The passes take the state, the lists, the constants and the rates as named tuples
 (PairState, Neighbours, Constants, PairRates) and read each array into a local, one
 statement each, before their prange loop; the per-particle sums they call (_moving_sums,
-_fluid_extras, _boundary_sums) take those locals.  numba 0.68 drops a parallel loop's
+_fluid_sums, _boundary_sums) take those locals.  numba 0.68 drops a parallel loop's
 writes through a named tuple, or into arrays unpacked from one in a single tuple
 assignment (solver/integrators.py), and the per-particle sums must inline into the loop
 as plain array reads for it to vectorise.
@@ -298,13 +298,23 @@ def _moving_sums(i, x, y, vx, vy, rho, mass, p_over_rho2, cs, nbr, nb, const):
 
 
 @njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
-def _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, const):
-    """XSPH drift (3.6) and delta-SPH density diffusion over the fluid neighbours."""
+def _fluid_sums(i, x, y, vx, vy, rho, mass, p_over_rho2, cs, kind, nbr, nb, const):
+    """A fluid particle's continuity, momentum and |mu|max bound (3.1-3.5, as _moving_sums),
+    XSPH drift (3.6) and delta-SPH density diffusion (3.7, over its fluid neighbours) in one
+    branch-free loop over its padded list: the pair's distance, kernel and gathers are
+    computed once for all of them.  Two loops (a pass each) over the same list took 1.4
+    times as long (docs/performance.md, "Where a step's time goes")."""
     xi = x[i]
     yi = y[i]
     vxi = vx[i]
     vyi = vy[i]
     rhoi = rho[i]
+    p_over_rho2_i = p_over_rho2[i]
+    csi = cs[i]
+    d_rho = 0.0
+    a_x = 0.0
+    a_y = 0.0
+    mum = 0.0
     s_x = 0.0
     s_y = 0.0
     dd = 0.0
@@ -315,22 +325,37 @@ def _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, nb, const):
         r2 = dx * dx + dy * dy
         q = np.sqrt(r2) * const.inv_h
         t = max(kernel_shape(q), 0.0)
-        fl = 1.0 if kind[j] == FLUID else 0.0
+        fw = wendland_gradient(t, const.fc)
+        dvx = vxi - vx[j]
+        dvy = vyi - vy[j]
+        vdotr = dvx * dx + dvy * dy
         mj = mass[j]
         rhoj = rho[j]
+        d_rho += continuity(mj, fw, vdotr)
+        mu = viscosity_mu(const.h, vdotr, r2, const.eta2)
+        visc = monaghan_viscosity(const.alpha, csi, cs[j], mu, rhoi, rhoj)
+        coef = momentum_coefficient(mj, p_over_rho2_i, p_over_rho2[j], visc, fw)
+        a_x -= coef * dx
+        a_y -= coef * dy
+        inside = 1.0 if r2 < const.four_h2 else 0.0
+        m2 = mu * mu * inside
+        m4 = m2 * m2
+        mum += m4 * m4
+        fl = 1.0 if kind[j] == FLUID else 0.0
         w = wendland(t, q, const.ad)
         wv = xsph_weight(w, mj, rhoi, rhoj) * fl
-        s_x -= wv * (vxi - vx[j])
-        s_y -= wv * (vyi - vy[j])
-        dd += density_diffusion(rhoi, rhoj, dy, wendland_gradient(t, const.fc), r2, const.eta2, mj, const.hydro_c) * fl
-    return const.xsph * s_x, const.xsph * s_y, const.ddt_c * dd
+        s_x -= wv * dvx
+        s_y -= wv * dvy
+        dd += density_diffusion(rhoi, rhoj, dy, fw, r2, const.eta2, mj, const.hydro_c) * fl
+    return (d_rho, a_x, a_y, np.sqrt(np.sqrt(np.sqrt(mum))),
+            const.xsph * s_x, const.xsph * s_y, const.ddt_c * dd)
 
 
 @njit(cache=True, inline="always", fastmath=FASTMATH, error_model="numpy")
 def _fluid_extras_renormalised(i, x, y, vx, vy, rho, mass, kind, grad_rho_x, grad_rho_y, nbr, nb, const):
-    """_fluid_extras with Antuono et al.'s diffusion (3.8) in place of (3.7).  A loop and a
-    pass of its own: one loop or one pass that branches between the two terms rounds the
-    default's fast-math sums differently, and the default's runs stay bit-identical."""
+    """The XSPH drift (3.6) and Antuono et al.'s diffusion (3.8), which needs the renormalised
+    gradients of every neighbour first (_density_gradient_pass): a loop and a pass of its own
+    after _moving_pass, so that the other forms' fused loop (_fluid_sums) stays as it is."""
     xi = x[i]
     yi = y[i]
     vxi = vx[i]
@@ -443,9 +468,9 @@ def _density_gradient_pass(state, neighbours, const):
 @njit(cache=True)
 def pair_rates(state, neighbours, const, rates):
     """The rates of reference.pair_rates_reference (same equations, same outputs) over neighbour
-    lists, in passes: the fluid and body particles' sums (_moving_pass), the fluid's XSPH
-    and delta-SPH sums where the scene has them (_fluid_extras_pass), then the boundary
-    particles' (_boundary_pass).  Each particle's sums run over its own list in a fixed order, so
+    lists, in passes: the fluid and body particles' sums (_moving_pass, or _fused_pass with
+    the fluid's XSPH and delta-SPH sums in the same loop where the scene has them), then the
+    boundary particles' (_boundary_pass).  Each particle's sums run over its own list in a fixed order, so
     the result does not depend on the thread count.  Body particles are boundary
     particles (their density from the fluid side, 4-5) that also get the momentum sum,
     m_a times which is their load (6.1), so they are in both passes.  xsx, xsy are
@@ -455,9 +480,10 @@ def pair_rates(state, neighbours, const, rates):
     loop its speed: inside the time loop at dx = 0.01 on the AMD host a step in passes
     takes 0.88 (case 2), 0.93 (case 1, delta-SPH), 0.92 (still water) and 0.88 (dam break)
     of that kernel's (docs/performance.md)."""
-    _moving_pass(state, neighbours, const, rates)
     if const.xsph > 0.0 or const.ddt > 0.0:
-        _fluid_extras_pass(state, neighbours, const, rates)
+        _fused_pass(state, neighbours, const, rates)
+    else:
+        _moving_pass(state, neighbours, const, rates)
     _boundary_pass(state, neighbours, const, rates)
 
 
@@ -510,34 +536,55 @@ def _moving_pass(state, neighbours, const, rates):
 
 
 @njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
-def _fluid_extras_pass(state, neighbours, const, rates):
-    """Where XSPH or delta-SPH is on: the fluid's XSPH drift (3.6) and density diffusion (3.7),
-    added to the continuity rate of _moving_pass (zero drift for the other kinds)."""
+def _fused_pass(state, neighbours, const, rates):
+    """Where XSPH or delta-SPH is on: the fluid particles' sums in one loop over each list
+    (_fluid_sums: 3.1-3.7), the body particles' moving sums (_moving_sums); zero rates for
+    the wall and paddle particles, zero bsum and the drift for the fluid."""
     x = state.x
     y = state.y
     vx = state.vx
     vy = state.vy
     rho = state.rho
     mass = state.mass
+    p_over_rho2 = state.p_over_rho2
+    cs = state.cs
     kind = state.kind
     nbr = neighbours.nbr
     count = neighbours.count
+    ax = rates.ax
+    ay = rates.ay
     drho = rates.drho
     xsx = rates.xsx
     xsy = rates.xsy
+    mu_max = rates.mu_max
+    bsum = rates.bsum
     for i in prange(x.shape[0]):
+        ki = kind[i]
+        a_x = 0.0
+        a_y = 0.0
+        mum = 0.0
         s_x = 0.0
         s_y = 0.0
-        if kind[i] == FLUID:
-            s_x, s_y, dd = _fluid_extras(i, x, y, vx, vy, rho, mass, kind, nbr, padded_length(count[i]), const)
-            drho[i] += dd
+        if ki == FLUID:
+            d_rho, a_x, a_y, mum, s_x, s_y, dd = _fluid_sums(i, x, y, vx, vy, rho, mass, p_over_rho2, cs, kind,
+                                                             nbr, padded_length(count[i]), const)
+            drho[i] = d_rho + dd
+            for r in range(N_BSUM):
+                bsum[r, i] = 0.0
+        elif ki >= BODY:
+            _, a_x, a_y, mum = _moving_sums(i, x, y, vx, vy, rho, mass, p_over_rho2, cs, nbr,
+                                            padded_length(count[i]), const)
+        ax[i] = a_x
+        ay[i] = a_y
+        mu_max[i] = mum
         xsx[i] = s_x
         xsy[i] = s_y
 
 
 @njit(cache=True, parallel=True, fastmath=FASTMATH, error_model="numpy")
 def _fluid_extras_renormalised_pass(state, neighbours, const, rates):
-    """_fluid_extras_pass with Antuono et al.'s diffusion (3.8), after _density_gradient_pass."""
+    """The fluid's XSPH drift (3.6) and Antuono et al.'s diffusion (3.8), added to the continuity
+    rate of _moving_pass, after _density_gradient_pass (zero drift for the other kinds)."""
     x = state.x
     y = state.y
     vx = state.vx
