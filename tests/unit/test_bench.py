@@ -46,3 +46,28 @@ def test_engine_configurations_are_the_engine_issue_item_9_tanks():
     still = configurations[0][0]
     assert still.water.depth == 0.6
     assert abs(still.tank.length - 7.0) < 0.05
+
+
+def test_the_pysph_row_is_pysph_dam_break_2d_at_its_own_settings():
+    """PySPH's dam_break_2d: the 1 m x 2 m column in a 4 m tank, h = 1.3 dx at dx = 0.01 m,
+    c0 = 10 sqrt(2 g H) with H = 2 m, CFL 0.3, 0.25 s."""
+    from pathlib import Path
+
+    from sphtank import scenes
+
+    scene = scenes.load(Path(CASES) / "dam_break.yaml", bench.PYSPH_SETTINGS)
+    assert scene.water.depth == 2.0 and scene.water.x_max == 1.0 and scene.tank.length == 4.0
+    assert abs(scene.numerics.h - 0.013) < 1e-12
+    assert abs(scene.c0 - 10.0 * (2.0 * 9.81 * 2.0) ** 0.5) < 1e-9
+    assert scene.numerics.cfl == 0.3 and scene.run.duration == 0.25
+
+
+def test_pysph_timing_is_skipped_where_pysph_is_not_installed():
+    import importlib.util
+    import sys
+
+    if importlib.util.find_spec("pysph") is not None:
+        import pytest
+
+        pytest.skip("PySPH is installed here")
+    assert bench.pysph_wall(2, sys.executable) is None
