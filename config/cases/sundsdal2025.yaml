@@ -6,12 +6,12 @@
 # logged (0.0073 m amplitude, 1.5 m above the hinge) would give H/S = 2.78 at the still
 # water level, above the bound of 2 that linear theory sets for any flap: it is not the
 # flap's stroke at that height as stated, and is not used (`stroke` with `stroke_height`
-# would take it).  Lengths are from the flap's rest face, which stands 0.1 m from the
-# tank's left wall here (the laboratory's x + 0.1 m).
+# would take it).  x is the laboratory's: from the flap's rest face, which is the tank's
+# left end (a paddle at x = 0 closes the tank, as the flume's flap does).
 name: sundsdal2025
 description: 2D section 0.40 m x 0.256 m, draft 0.20 m, rounded bilges, free in 3 dof on springs; T = 0.897 s, H = 0.0244 m (run 3101_3)
 tank:
-  length: 11.2     # m: ASSUMPTION, the damping zone from 9.2 m replaces the laboratory's beach
+  length: 11.1     # m: ASSUMPTION, the damping zone from 9.1 m replaces the laboratory's beach
                    # (13.0 m from the flap); the measurement windows end before its reflection returns
   height: 1.3      # m: 0.3 m of freeboard (assumption)
 water:
@@ -27,7 +27,7 @@ numerics:
   body_particles: outline   # the bilges' arcs as drawn
 wavemaker:
   type: flap
-  x: 0.1           # m: the flap's rest face (the laboratory's origin)
+  x: 0.0           # m: the flap's rest face, the tank's end (the laboratory's origin)
   hinge_height: 0.1            # m above the bed (laboratory)
   wave_height: 0.0244          # m: twice the incident amplitude measured at the model's centre
   wave_period: 0.897227        # s: measured (empty-flume run 1101_1)
@@ -35,13 +35,13 @@ wavemaker:
   ramp_periods: 5.0            # the laboratory's linear ramp over 5 periods (measured 4.96)
   ramp_shape: linear
 damping:
-  x_start: 9.2     # m: 0.6 m behind the last probe (assumption, as in case 2)
+  x_start: 9.1     # m: 0.6 m behind the last probe (assumption, as in case 2)
   length: 2.0      # m: 1.6 L
   strength: 10.0
 bodies:
   - name: section
     shape: rectangle
-    center: [7.1, 0.928]       # m: the model's centre 7.0 m from the flap; keel at 0.8 m (draft 0.20 m)
+    center: [7.0, 0.928]       # m: the model's centre 7.0 m from the flap; keel at 0.8 m (draft 0.20 m)
     width: 0.40                # m (laboratory beam)
     height: 0.256              # m (laboratory depth)
     corner_radius: 0.0512      # m: the two rounded bilges
@@ -49,7 +49,7 @@ bodies:
     motion: free
     mass: 79.86                # kg/m: 46.8 kg over the 0.586 m model (it floats about 2.5 mm deep)
     inertia: 1.656             # kg m2/m about the centre of gravity (radius of gyration 0.144 m)
-    center_of_gravity: [7.1, 0.906]   # m: KG = 0.106 m above the keel (measured)
+    center_of_gravity: [7.0, 0.906]   # m: KG = 0.106 m above the keel (measured)
     rig:                       # series B: two horizontal springs through the centre of gravity
       sway: {stiffness: 101.9, damping: 14.85}   # N/m and N s/m per m (59.72 N/m, 8.70 N s/m over 0.586 m)
       extra_mass: {sway: 0.517}                   # kg/m: the guide blocks and plate, sway only
@@ -60,8 +60,8 @@ output:
   snapshot_times: []
 # probes of the laboratory (WP1-WP4, WP6; WP5 at the model's centre is removed with the model)
 gauges:
-  - {name: WP1, x: 3.10}
-  - {name: WP2, x: 5.05}
-  - {name: WP3, x: 5.30}
-  - {name: WP4, x: 5.60}
-  - {name: WP6, x: 8.60}
+  - {name: WP1, x: 3.00}
+  - {name: WP2, x: 4.95}
+  - {name: WP3, x: 5.20}
+  - {name: WP4, x: 5.50}
+  - {name: WP6, x: 8.50}

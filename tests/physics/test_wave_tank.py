@@ -45,14 +45,15 @@ def flap(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def from_file(tmp_path_factory):
-    """The Biesel piston motion (first order, with its ramp) written as a laboratory log."""
+    """The Biesel piston motion (first order, with its ramp) written as a laboratory log, the
+    paddle at the tank's end (x = 0: no left wall, the bed under the retracting paddle)."""
     from sphtank.solver.wavemakers import Piston
 
     motion = Piston.for_wave(H, T, D, 9.81, ramp_periods=2.0, second_order=False)
     t = np.arange(0.0, DURATION + 0.5, 0.01)
     path = tmp_path_factory.mktemp("log") / "paddle.txt"
     np.savetxt(path, np.c_[t, [motion.motion(s)[0] for s in t]], header="time_s displacement_m")
-    return _run(tmp_path_factory, "file", wavemaker={"motion_file": str(path), "second_order": False},
+    return _run(tmp_path_factory, "file", wavemaker={"motion_file": str(path), "second_order": False, "x": 0.0},
                 **SHORT_TANK)
 
 
@@ -85,7 +86,7 @@ def test_wavelength_from_gauge_phases_within_3pct_of_linear_theory(piston):
     assert abs(wavelength / linear_waves.wavelength(T, D) - 1.0) < 0.03
 
 
-@pytest.mark.parametrize("tank", ["piston", "flap"])
+@pytest.mark.parametrize("tank", ["piston", "flap", "from_file"])
 def test_no_fluid_behind_the_paddle_and_mass_conserved(tank, request):
     scene, run, fields = request.getfixturevalue(tank)
     fluid = fields.kind.values == 0

@@ -320,11 +320,21 @@ def test_a_wave_past_the_depth_breaking_limit_warns(load_case):
         load_case("wave_tank", wavemaker={"wave_height": 0.5, "wave_period": 1.0, "x": 0.4}, water={"x_min": 0.4})
 
 
-def test_the_biesel_stroke_needs_room_behind_the_paddle(load_case):
-    # no `stroke` given: Biesel's (with Madsen's term) is what the paddle will make
-    with pytest.raises(SceneError, match=r"wavemaker.x = 0.2: the paddle needs room behind it for its Biesel "
-                                         r"stroke 1.\d+ m; must be >= 3 dx \+ stroke/2"):
-        load_case("wave_tank", wavemaker={"wave_period": 4.0, "wave_height": 0.3})
+def test_a_paddle_without_room_for_its_biesel_stroke_closes_the_tank(load_case):
+    """No `stroke` given: Biesel's (with Madsen's term) is what the paddle will
+    make (1.15 m); 0.2 m from the left wall it cannot, so it becomes the tank's end and the bed
+    reaches back under its rearmost layer (it used to run into the wall)."""
+    import warnings
+
+    from sphtank.scenes.lattice import bed_start, paddle_closes_tank, paddle_reach, wall_layers
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the wave's steepness and depth warnings
+        scene = load_case("wave_tank", wavemaker={"wave_period": 4.0, "wave_height": 0.3})
+    assert 0.55 < paddle_reach(scene) < 0.6
+    assert paddle_closes_tank(scene)
+    n = scene.numerics
+    assert bed_start(scene) <= 0.2 - paddle_reach(scene) - (wall_layers(n) + 0.5) * n.dx
 
 
 def test_an_anchor_above_the_water_is_refused(load_case):

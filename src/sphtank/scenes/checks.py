@@ -144,10 +144,8 @@ def _check_wavemaker(doc: dict, problems: list) -> None:
         if wm.get("type") == "flap" and wm.get("hinge_height", 0.0) >= doc["water"]["depth"]:
             problems.append(f"wavemaker.hinge_height = {wm['hinge_height']!r}: must be below the still "
                             f"water level (< water.depth = {doc['water']['depth']!r})")
-        stroke, which = _paddle_stroke(wm, doc["water"]["depth"])
-        if wm["x"] < 3 * dx + 0.5 * stroke:
-            problems.append(f"wavemaker.x = {wm['x']!r}: the paddle needs room behind it for its {which} "
-                            f"{stroke:.4g} m; must be >= 3 dx + stroke/2 = {3 * dx + 0.5 * stroke:.4g}")
+        # a paddle without room behind it for its travel closes the tank's end instead of the
+        # left wall (scenes.lattice.paddle_closes_tank): any x >= 0 is valid
         if wm["x"] >= length - 4 * dx:
             problems.append(f"wavemaker.x = {wm['x']!r}: must be < tank.length - 4 dx = {length - 4 * dx:.4g}")
         _warn_wave_limits(wm, doc["water"]["depth"])
@@ -361,6 +359,24 @@ def _warn_wave_limits(wm: dict, depth: float) -> None:
 # committed cases have 25, the smoke profile's T = 0.8 s wave at dx = 0.04 m, to 154).
 WAVE_MIN_SUPPORTS = 4
 WAVE_FEW_SPACINGS = 20
+
+
+def paddle_reach(wm: dict, depth: float) -> float:
+    """How far the paddle face goes behind its rest position at the still water level, m:
+    half its stroke (theory), or the largest backward displacement of a motion file (a
+    piston's, or (d - b) tan of a flap's angle; forward is +x, a flap turning clockwise)."""
+    if "motion_file" in wm:
+        from sphtank.scenes.motion_file import read_motion_file
+
+        try:
+            values = read_motion_file(wm["motion_file"])[:, 1]
+        except ValueError:
+            return 0.0  # reported by _check_wavemaker
+        back = max(0.0, -float(values.min()))
+        if wm.get("type", "piston") == "flap":
+            back = (depth - wm.get("hinge_height", 0.0)) * np.tan(back)
+        return back
+    return 0.5 * _paddle_stroke(wm, depth)[0]
 
 
 def _paddle_stroke(wm: dict, depth: float) -> tuple[float, str]:

@@ -28,6 +28,54 @@ def wall_layers(numerics) -> int:
     return max(WALL_LAYERS, math.ceil(2.0 * numerics.h_over_dx - 1e-9) - 1)
 
 
+def paddle_reach(scene: Scene) -> float:
+    """How far the paddle face goes behind its rest position at the still water level, m
+    (checks.paddle_reach); 0 without a wavemaker."""
+    from sphtank.scenes.checks import paddle_reach as reach
+
+    if scene.wavemaker is None:
+        return 0.0
+    return reach(scene.source["wavemaker"], scene.water.depth)
+
+
+def paddle_closes_tank(scene: Scene) -> bool:
+    """A paddle with less room behind it than its travel and 3 dx (wavemaker.x < 3 dx +
+    paddle_reach) stands at the tank's left end: the left wall is left out, the paddle's
+    layers close the tank (below a flap's hinge its fixed part), and the bed reaches back
+    under the paddle's rearmost position (bed_start)."""
+    wm = scene.wavemaker
+    return wm is not None and wm.x < 3.0 * scene.numerics.dx + paddle_reach(scene)
+
+
+def rearmost_x(scene: Scene) -> float:
+    """The smallest x a boundary particle can reach, m: the bed's start (bed_start), or
+    for a paddle at the tank's end its outer layer at the top of its backward travel if
+    that lies further back (a flap's top goes back (H_tank - b)/(d - b) times as far as its
+    face at the still water level)."""
+    n = scene.numerics
+    x = bed_start(scene)
+    if paddle_closes_tank(scene):
+        wm, reach = scene.wavemaker, paddle_reach(scene)
+        if wm.type == "flap":
+            reach *= (scene.tank.height - wm.hinge_height) / (scene.water.depth - wm.hinge_height)
+        x = min(x, wm.x - wall_layers(n) * n.dx - reach)
+    return x
+
+
+def bed_start(scene: Scene) -> float:
+    """The x where the bed's layers begin, m: under the left wall (-layers dx), or for a
+    paddle at the tank's end a whole number of dx further back, past its rearmost layer
+    by dx (a retracting piston keeps the bed under it)."""
+    n = scene.numerics
+    x = -wall_layers(n) * n.dx
+    if paddle_closes_tank(scene):
+        need = scene.wavemaker.x - wall_layers(n) * n.dx - paddle_reach(scene) - n.dx
+        if scene.wavemaker.type == "flap":  # below the hinge the flap does not move
+            need = scene.wavemaker.x - (wall_layers(n) + 1) * n.dx
+        x -= max(0, math.ceil((x - need) / n.dx - 1e-9)) * n.dx
+    return x
+
+
 def lattice(x_min, x_max, y_min, y_max, dx):
     """Cell-centred square lattice filling [x_min, x_max] x [y_min, y_max] (m)."""
     nx = int(round((x_max - x_min) / dx))
@@ -73,17 +121,22 @@ def tank_walls(scene: Scene):
     t, n, w, f = scene.tank, scene.numerics, scene.water, scene.fluid
     dx = n.dx
     th = wall_layers(n) * dx
-    bx, by = lattice(-th, t.length + th, -th, 0.0, dx)  # bed, corners included
-    lx, ly = lattice(-th, 0.0, 0.0, t.height, dx)
+    x0 = bed_start(scene)
+    bx, by = lattice(x0, t.length + th, -th, 0.0, dx)  # bed, corners included
     rx, ry = lattice(t.length, t.length + th, 0.0, t.height, dx)
-    x = np.concatenate([bx, lx, rx])
-    y = np.concatenate([by, ly, ry])
+    if paddle_closes_tank(scene):  # the paddle is the tank's left end
+        x = np.concatenate([bx, rx])
+        y = np.concatenate([by, ry])
+    else:
+        lx, ly = lattice(-th, 0.0, 0.0, t.height, dx)
+        x = np.concatenate([bx, lx, rx])
+        y = np.concatenate([by, ly, ry])
     wet = (y < w.depth) & (x > w.x_min - 2 * n.h) & (x < w.x_max + 2 * n.h)
     rho = np.where(wet, hydrostatic_density(np.maximum(w.depth - y, 0.0), f.reference_density,
                                             scene.eos_b, f.gamma, f.gravity), f.reference_density)
-    # mirror through the nearest point of the tank's inside (x in [0, L], y >= 0): the
-    # corner for a corner particle (method.md 5.8)
-    gx = 2.0 * (np.clip(x, 0.0, t.length) - x)
+    # mirror through the nearest point of the tank's inside (x in [0, L], y >= 0; from the
+    # bed's start where the paddle closes the tank): the corner for a corner particle (method.md 5.8)
+    gx = 2.0 * (np.clip(x, x0 if paddle_closes_tank(scene) else 0.0, t.length) - x)
     gy = 2.0 * (np.maximum(y, 0.0) - y)
     return dict(x=x, y=y, rho=rho, mass=lattice_mass(scene, rho), ghost_dx=gx, ghost_dy=gy)
 

@@ -180,7 +180,7 @@ properties:
     description: a paddle of two layers of moving boundary particles (method.md 8.1-8.6)
     properties:
       type: {enum: [piston, flap], default: piston, description: "piston (translating) or flap (hinged)"}
-      x: {type: number, exclusiveMinimum: 0, description: "rest position of the paddle face, m; the water starts here"}
+      x: {type: number, minimum: 0, description: "rest position of the paddle face, m; the water starts here. With less room behind it than 3 dx and its backward travel (half the stroke at the still water level) the paddle closes the tank's end: the left wall is left out and the bed reaches back under the paddle (x = 0: a paddle at the tank's end, as in a laboratory flume)"}
       hinge_height: {type: number, minimum: 0, default: 0.0, description: "flap: hinge height above the bed, m (below it the paddle is a fixed wall)"}
       motion_file: {type: string, description: "paddle motion from a file: time (s) and displacement (m, piston) or angle (rad, flap) per line; relative to the scene file"}
       wave_height: {type: number, exclusiveMinimum: 0, description: "target wave height H, m"}

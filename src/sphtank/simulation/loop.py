@@ -23,6 +23,7 @@ import numpy as np
 
 from sphtank import provenance
 from sphtank.output.writers import FIELD_NAMES, SnapshotWriter, TimeSeriesWriter
+from sphtank.scenes.lattice import paddle_closes_tank
 from sphtank.simulation.schedules import Seconds, Times
 from sphtank.solver.kernels import cache_use, checks
 from sphtank.solver.integrators import current_state
@@ -189,7 +190,8 @@ class Simulation:
         sc = model.scene
         self._guard_limits = checks.GuardLimits(sc.fluid.reference_density, sc.numerics.density_bound,
                                                 model.bounds[0], model.bounds[1], model.bounds[2],
-                                                0.5 * sc.numerics.dx, sc.tank.length)
+                                                0.5 * sc.numerics.dx, sc.tank.length,
+                                                model.bounds[0] if paddle_closes_tank(sc) else 0.0)
         self._guard_scratch = checks.GuardScratch(np.zeros(checks.GUARD_CHUNKS, dtype=np.int64),
                                                   np.zeros(checks.GUARD_CHUNKS, dtype=np.int64),
                                                   np.zeros(checks.GUARD_CHUNKS))

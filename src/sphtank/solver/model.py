@@ -12,7 +12,7 @@ import numpy as np
 
 from sphtank.solver import integrators as integrator, wavemakers as wavemaker
 from sphtank.solver.integrators import current_state, stored_state
-from sphtank.scenes.lattice import wall_layers
+from sphtank.scenes.lattice import rearmost_x, wall_layers
 from sphtank.solver.fill import build
 from sphtank.solver.bodies import RigidBodies
 from sphtank.scenes import Scene
@@ -66,7 +66,7 @@ def pair_constants(scene: Scene, skin: float):
     cps = num.cells_per_support
     s = (2.0 * h + skin) / cps
     margin = (wall_layers(num) + 1) * num.dx
-    x0, y0 = -margin, -margin
+    x0, y0 = min(-margin, rearmost_x(scene) - num.dx), -margin
     x1 = scene.tank.length + margin
     y1 = max(scene.tank.height, scene.water.depth) + 2.0 * h
     ncx = int(math.ceil((x1 - x0) / s))

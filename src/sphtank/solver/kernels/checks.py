@@ -15,8 +15,9 @@ GUARD_CHUNKS = 64
 
 class GuardLimits(NamedTuple):
     """What the guard checks against: rho0 (kg/m3), the density bound (|rho/rho0 - 1|), the
-    walls' outer extent x_lo, x_hi, y_lo (m), the tolerance past a wall's first layer (m) and
-    the tank length (m)."""
+    walls' outer extent x_lo, x_hi, y_lo (m), the tolerance past a wall's first layer (m),
+    the tank length (m) and the left wall's line (m: 0, or x_lo where a paddle closes the
+    tank's end and the water may follow it behind x = 0)."""
 
     rho0: float
     bound: float
@@ -25,6 +26,7 @@ class GuardLimits(NamedTuple):
     y_lo: float
     wall_tol: float
     length: float
+    x_left: float
 
 
 class GuardScratch(NamedTuple):
@@ -79,7 +81,7 @@ def _check_one(i, x, y, vx, vy, rho, kind, lim):
         return OK, 0.0
     if x[i] < lim.x_lo or x[i] > lim.x_hi or y[i] < lim.y_lo:
         return LEFT_DOMAIN, x[i]
-    if x[i] < -lim.wall_tol or x[i] > lim.length + lim.wall_tol:
+    if x[i] < lim.x_left - lim.wall_tol or x[i] > lim.length + lim.wall_tol:
         return THROUGH_WALL, x[i]
     if y[i] < -lim.wall_tol:
         return THROUGH_WALL, y[i]
