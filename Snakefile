@@ -20,6 +20,7 @@ include: "workflow/rules/validate.smk"
 include: "workflow/rules/case2.smk"
 include: "workflow/rules/study.smk"
 include: "workflow/rules/benchmark.smk"
+include: "workflow/rules/sundsdal.smk"
 include: "workflow/rules/report.smk"
 
 # (every scene this profile will write is validated before any job runs: common.smk)

@@ -65,6 +65,15 @@ engine_cases:
   dam_break:
     # the violent flow keeps its case file's viscosity (alpha = 0.1) in every numerics set
     numerics: {alpha: 0.1}
+# validation case 3 (Sundsdal et al. 2025; `snakemake --cores 2 validate_sundsdal`, not part
+# of `all`): series B of config/reference/sundsdal2025/body_runs.csv at T = 0.897 s with both
+# heights, 1.158 s, 1.238 s and 0.802 s, each beside its empty-flume run, on
+# config/cases/sundsdal2025.yaml with the profile's numerics and dx (the 0.024 m waves need
+# dx <= 0.01: the paper profile; quick's dx = 0.02 is a coarse look)
+sundsdal2025:
+  reference: config/reference/sundsdal2025
+  runs: ["3101_3", "3102_1", "3061_2", "3031_2", "3111_2"]   # quoted: YAML reads 3101_3 as the number 31013
+
 # the dam break's surge front against this experiment (table and figure of the engine case)
 dam_break:
   reference: config/reference/dambreak_front_koshizuka_oka_1996.txt

@@ -11,7 +11,7 @@
 name: sundsdal2025
 description: 2D section 0.40 m x 0.256 m, draft 0.20 m, rounded bilges, free in 3 dof on springs; T = 0.897 s, H = 0.0244 m (run 3101_3)
 tank:
-  length: 11.1     # m: ASSUMPTION, the damping zone from 9.1 m replaces the laboratory's beach
+  length: 11.2     # m: ASSUMPTION, the damping zone from 9.1 m replaces the laboratory's beach
                    # (13.0 m from the flap); the measurement windows end before its reflection returns
   height: 1.3      # m: 0.3 m of freeboard (assumption)
 water:
@@ -36,7 +36,7 @@ wavemaker:
   ramp_shape: linear
 damping:
   x_start: 9.1     # m: 0.6 m behind the last probe (assumption, as in case 2)
-  length: 2.0      # m: 1.6 L
+  length: 2.1      # m: 1.7 L (to the end wall; 11.2 m fills whole dx of 0.04 to 0.005 m)
   strength: 10.0
 bodies:
   - name: section

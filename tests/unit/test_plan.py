@@ -97,3 +97,36 @@ def test_every_profiles_scenes_are_valid_with_its_numerics_set():
     for profile in CONFIG["profiles"]:
         p = plan(profile)
         p.check_case_scenes([*CONFIG["engine_cases"], "fixed_box", "peng2013", *p.study_cases])
+
+
+def test_validation_case_3_runs_each_laboratory_run_beside_its_empty_flume():
+    """Each body run of config sundsdal2025 at its measured period and incident height, long
+    enough for the laboratory's window, on the profile's numerics; its empty-flume run the
+    same wave without the section, with a gauge at the model's centre."""
+    import warnings
+
+    from sphtank.analysis.sundsdal import reference_run
+    from sphtank.scenes import load
+
+    p = plan("paper")
+    assert [run for _, _, run in p.sundsdal_pairs] == CONFIG["sundsdal2025"]["runs"]
+    ref_dir = ROOT / CONFIG["sundsdal2025"]["reference"]
+    for body, empty, run in p.sundsdal_pairs:
+        ref = reference_run(ref_dir, run)
+        assert empty == f"sundsdal_empty_{ref['empty_run']}"
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            b = load(ROOT / p.case_inputs("paper", body)["base"], p.case_overrides("paper", body))
+            e = load(ROOT / p.case_inputs("paper", empty)["base"], p.case_overrides("paper", empty))
+        assert b.wavemaker.wave_period == ref["T_meas_s"] and b.wavemaker.wave_height == ref["H_inc_m"]
+        assert b.run.duration > ref["win_end_rel_t0_s"] and e.run.duration >= b.run.duration
+        assert b.numerics.dx == CONFIG["profiles"]["paper"]["numerics"]["dx"]
+        assert b.numerics.h_over_dx == CONFIG["numerics_sets"]["default"]["h_over_dx"]
+        assert len(b.bodies) == 1 and not e.bodies
+        centre = next(g for g in e.gauges if g.name == "centre")
+        assert centre.x == b.bodies[0].center[0]
+
+
+def test_an_unknown_laboratory_run_is_named():
+    with pytest.raises(ValueError, match=r"config sundsdal2025.runs: '9999_1' is not a run"):
+        plan(sundsdal2025={**CONFIG["sundsdal2025"], "runs": ["9999_1"]})

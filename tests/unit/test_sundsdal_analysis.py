@@ -12,7 +12,27 @@ from conftest import ROOT
 
 REFERENCE = ROOT / "config" / "reference" / "sundsdal2025"
 T, D, A = 0.897227, 1.0, 0.0122
-SECTION = sundsdal.SECTION
+
+
+def _section():
+    from sphtank import scenes
+
+    return sundsdal.section_of(scenes.load(ROOT / "config" / "cases" / "sundsdal2025.yaml"))
+
+
+SECTION = _section()
+
+
+def test_the_section_is_the_laboratorys():
+    """Beam, draft, KG and rig as config/reference/sundsdal2025/model_properties.csv gives them."""
+    props = {r["property"]: r for r in sundsdal.read_csv(REFERENCE / "model_properties.csv")}
+    assert SECTION["beam"] == pytest.approx(props["beam_B"]["value"])
+    assert SECTION["draft"] == pytest.approx(props["draft_d"]["value"])
+    assert SECTION["kg"] == pytest.approx(props["KG_measured"]["value"], abs=1e-6)
+    assert SECTION["inertia"] == pytest.approx(1.6560, rel=1e-3)  # per metre: 0.9704 kg m2 over 0.586 m
+    assert SECTION["mass"] == pytest.approx(79.863, rel=1e-3)
+    assert SECTION["sway_stiffness"] == pytest.approx(101.91, rel=1e-3)
+    assert SECTION["sway_extra_mass"] == pytest.approx(0.5171, rel=1e-3)
 
 
 def _records(motions, K_R, K_T, centre_phase=0.7):
@@ -84,3 +104,21 @@ def test_run_names_stay_names():
     assert isinstance(rows[0]["T_meas_s"], float)
     with pytest.raises(KeyError, match="9999_9"):
         sundsdal.reference_run(REFERENCE, "9999_9")
+
+
+def test_the_table_and_figure_state_their_source_and_the_laboratorys_numbers(tmp_path):
+    from sphtank.reproduction import table_sundsdal
+
+    motions = {"sway": (0.0, 0.0046, -60.0), "heave": (0.0, 0.0037, -114.0), "roll": (0.0, 0.0045, 170.0)}
+    empty, body = _records(motions, K_R=0.4, K_T=0.55)
+    body.attrs.update({"case": "sundsdal_3101_3", "dx_m": 0.01, "git_commit": "abc1234def", "git_dirty": 0,
+                       "status": "completed"})
+    t = table_sundsdal.write([("3101_3", body, empty)], REFERENCE, D, SECTION, tmp_path / "t.csv", tmp_path / "t.md")
+    md = (tmp_path / "t.md").read_text()
+    assert "case sundsdal_3101_3, dx = 0.01 m, run commit abc1234def" in md
+    ref = sundsdal.reference_run(REFERENCE, "3101_3")
+    row = t[t["quantity"] == "heave/a"].iloc[0]
+    assert row["camera"] == pytest.approx(ref["heave_RAO_cam"], rel=1e-3) and row["sph"] == pytest.approx(0.0037 / A)
+    assert f"{ref['Kt_WP6']:.4g}" in md
+    table_sundsdal.figure(t, D, SECTION, tmp_path / "f.png", body)
+    assert (tmp_path / "f.png").stat().st_size > 20_000

@@ -94,5 +94,6 @@ def spread_runs(profile):
 
 # every scene this profile will write is validated before any job runs; those that ask for
 # snapshots run under run_case_fields, which declares their fields.nc
-SNAPSHOT_CASES = PLAN.check_case_scenes([*config["engine_cases"], "fixed_box", "peng2013", *STUDY_CASES])
+SNAPSHOT_CASES = PLAN.check_case_scenes([*config["engine_cases"], "fixed_box", "peng2013", *STUDY_CASES,
+                                         *PLAN.sundsdal_cases])
 PLAN.check_spread_scenes()

@@ -58,6 +58,18 @@ properties:
     required: [window]
     properties:
       window: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "steady window, s"}
+  sundsdal2025:
+    type: object
+    additionalProperties: false
+    required: [reference, runs]
+    description: validation case 3 (target validate_sundsdal, not part of `all`)
+    properties:
+      reference: {type: string, description: "the laboratory's harmonic fits (body_runs.csv, ...), path from the project root"}
+      runs:
+        type: array
+        minItems: 1
+        items: {type: string, pattern: "^[0-9]+_[0-9]+$"}
+        description: "body runs of body_runs.csv to run (each with its empty-flume run), e.g. 3101_3"
   dam_break:
     type: object
     additionalProperties: false

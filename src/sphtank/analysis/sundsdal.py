@@ -209,15 +209,25 @@ def theory_against_measurement(directory, depth: float, section: dict, config: s
     return rows
 
 
-# the section and rig of config/cases/sundsdal2025.yaml as theory_raos takes them
-SECTION = dict(beam=0.40, draft=0.20, mass=79.86, inertia=1.656, kg=0.106, sway_stiffness=101.9,
-               sway_extra_mass=0.517)
+def section_of(scene, body: int = 0) -> dict:
+    """The keyword arguments of theory_raos for a scene's body: its beam, draft (still water
+    level less the keel, m), mass, inertia, KG (m above the keel) and its rig's sway spring and
+    extra sway mass."""
+    b = scene.bodies[body]
+    keel = b.center[1] - 0.5 * b.height
+    _, k, _, extra = b.rig_constants()
+    return dict(beam=float(b.width), draft=float(scene.water.depth - keel), mass=float(b.mass),
+                inertia=float(b.inertia), kg=float(b.center_of_gravity[1] - keel), sway_stiffness=k[0],
+                sway_extra_mass=extra[0])
 
 
-if __name__ == "__main__":  # python -m sphtank.analysis.sundsdal config/reference/sundsdal2025
+if __name__ == "__main__":  # python -m sphtank.analysis.sundsdal config/reference/sundsdal2025 config/cases/sundsdal2025.yaml
     import sys
 
-    for r in theory_against_measurement(sys.argv[1], 1.0, SECTION):
+    from sphtank.scenes import load
+
+    scene = load(sys.argv[2])
+    for r in theory_against_measurement(sys.argv[1], scene.water.depth, section_of(scene)):
         print(f"{r['run']}  T = {r['period_s']:.3f} s  H = {r['height_m']:.4f} m  "
               + "  ".join(f"{d} {r[d + '_theory']:.3f} ({r[d + '_camera']:.3f}, {r[d + '_independent']:.3f})"
                           for d in ("heave", "roll", "sway")))

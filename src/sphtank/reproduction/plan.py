@@ -25,6 +25,11 @@ SOLVER_MODULES = ("provenance.py",)
 DEFAULT_SET = "default"
 # a profile's keys that are not scene overrides
 PROFILE_KEYS = ("numerics_set", "paper_numerics_profile")
+# validation case 3's scene (config sundsdal2025), and its cases' name prefixes
+SUNDSDAL_BASE = "config/cases/sundsdal2025.yaml"
+SUNDSDAL_BODY, SUNDSDAL_EMPTY = "sundsdal_", "sundsdal_empty_"
+# the empty-flume runs' gauge at the model's centre (the incident crest's phase and amplitude)
+SUNDSDAL_CENTRE_GAUGE = "centre"
 
 
 def solver_hash(package: Path) -> str:
@@ -69,6 +74,7 @@ class Plan:
         self.study_base = f"config/cases/{self.study['base']}.yaml" if self.study else None
         self.study_base_doc = read_yaml((self.root / self.study_base).read_text()) if self.study else None
         self.spread = config.get("spread") or {"replicas": {}, "cases": {}}
+        self.sundsdal_cases, self.sundsdal_pairs = self._sundsdal_cases()
 
     # ------------------------------------------------------------------ numerics
     def numerics_set(self, profile: str) -> str:
@@ -103,11 +109,49 @@ class Plan:
         return merge(self.set_numerics(profile), self.profile_overrides(profile).get("numerics", {}))
 
     # ------------------------------------------------------------------ cases
+    def _sundsdal_cases(self) -> dict:
+        """({case: scene overrides}, [(body case, empty case, run)]) of validation case 3
+        (config sundsdal2025): sundsdal_<run> for each body run, at its measured period and the
+        incident height its empty flume measured at the model's centre, long enough for the
+        laboratory's window; sundsdal_empty_<run> for each empty-flume run, the same wave
+        without the section, a gauge at its centre."""
+        cfg = self.config.get("sundsdal2025")
+        if not cfg:
+            return {}, []
+        from sphtank.analysis.sundsdal import read_csv
+
+        rows = {r["run"]: r for r in read_csv(self.root / cfg["reference"] / "body_runs.csv")}
+        base = read_yaml((self.root / SUNDSDAL_BASE).read_text())
+        out, empties, pairs = {}, {}, []
+        for run in cfg["runs"]:
+            if run not in rows:
+                raise ValueError(f"config sundsdal2025.runs: {run!r} is not a run of "
+                                 f"{cfg['reference']}/body_runs.csv ({', '.join(rows)})")
+            r = rows[run]
+            wave = {"wavemaker": {"wave_period": float(r["T_meas_s"]), "wave_height": float(r["H_inc_m"])}}
+            duration = round(float(r["win_end_rel_t0_s"]) + 0.1, 3)
+            out[SUNDSDAL_BODY + run] = merge(wave, {
+                "name": SUNDSDAL_BODY + run, "run": {"duration": duration},
+                "description": f"Sundsdal et al. (2025) run {run}: T = {r['T_meas_s']:.4f} s, H = {r['H_inc_m']:.4f} m"})
+            empty = SUNDSDAL_EMPTY + r["empty_run"]
+            centre = float(base["bodies"][0]["center"][0])
+            out[empty] = merge(wave, {
+                "name": empty, "bodies": [],
+                "gauges": [*base["gauges"], {"name": SUNDSDAL_CENTRE_GAUGE, "x": centre}],
+                "run": {"duration": max(duration, empties.get(empty, 0.0))},
+                "description": f"Sundsdal et al. (2025) empty flume {r['empty_run']}"})
+            empties[empty] = out[empty]["run"]["duration"]
+            pairs.append((SUNDSDAL_BODY + run, empty, run))
+        return out, pairs
+
     def case_overrides(self, profile: str, case: str) -> dict:
         """Scene overrides of a case: the profile's numerics set, then the study's layout for a
-        study case (an engine case's own from config engine_cases), then the profile's."""
+        study case (an engine case's own from config engine_cases, validation case 3's run from
+        config sundsdal2025), then the profile's."""
         prof = self.profile_overrides(profile)
         numerics = {"numerics": self.set_numerics(profile)}
+        if case in self.sundsdal_cases:
+            return merge(merge(numerics, self.sundsdal_cases[case]), prof)
         if case not in self.study_cases:
             return merge(merge(numerics, self.config["engine_cases"].get(case) or {}), prof)
         dx = prof.get("numerics", {}).get("dx")
@@ -127,6 +171,8 @@ class Plan:
 
     def case_inputs(self, profile: str, case: str) -> dict:
         """The base scene, and the calibration whose stroke a structure case uses."""
+        if case in self.sundsdal_cases:
+            return {"base": SUNDSDAL_BASE}
         out = {"base": self.study_base if case in self.study_cases else f"config/cases/{case}.yaml"}
         wave = self.case_wave(case)
         if wave is not None:
