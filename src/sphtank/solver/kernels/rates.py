@@ -303,7 +303,10 @@ def _fluid_sums(i, x, y, vx, vy, rho, mass, p_over_rho2, cs, kind, nbr, nb, cons
     XSPH drift (3.6) and delta-SPH density diffusion (3.7, over its fluid neighbours) in one
     branch-free loop over its padded list: the pair's distance, kernel and gathers are
     computed once for all of them.  Two loops (a pass each) over the same list took 1.4
-    times as long (docs/performance.md, "Where a step's time goes")."""
+    times as long (docs/performance.md, "Where a step's time goes").  The continuity and
+    momentum lines repeat _moving_sums' (each term is terms.py's): the two loops calling one
+    per-pair helper that returns the four shares ran 1.2-1.5 times as long (measured side by
+    side, fastmath and the numpy error model on the helper too)."""
     xi = x[i]
     yi = y[i]
     vxi = vx[i]
