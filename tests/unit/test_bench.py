@@ -40,8 +40,11 @@ def test_engine_configurations_are_the_engine_issue_item_9_tanks():
     if numba.config.NUMBA_NUM_THREADS >= 2:
         expected.append(("still_water", 0.01, 1.5, 2))
     expected += [("dam_break", 0.01, 1.5, two), ("dam_break", 0.01, 1.3, two),
-                 ("peng2013", 0.01, 1.5, two)]
+                 ("peng2013", 0.01, 1.5, two), ("fixed_box", 0.01, 2.5, two), ("peng2013", 0.01, 2.5, two)]
     assert described == expected
+    # the last two on the workflow's default numerics
+    for scene, _ in configurations[-2:]:
+        assert scene.numerics.integrator == "symplectic" and scene.numerics.density_diffusion == 0.1
     # the still-water tank of validation case 2: 0.6 m deep, 7 m long
     still = configurations[0][0]
     assert still.water.depth == 0.6

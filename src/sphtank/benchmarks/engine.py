@@ -178,6 +178,8 @@ def workflow_runs(results, cases=WORKFLOW_CASES):
                 continue
             steps, sorts, wall = int(a["steps"]), int(a["sorts"]), float(a["wall_time_s"])
             out.append({"profile": profile, "case": case, "dx_m": float(a["dx_m"]),
+                        "h_over_dx": round(float(a["h_m"]) / float(a["dx_m"]), 6),
+                        "integrator": str(a.get("integrator", "?")),
                         "particles": int(a["particles"]), "simulated_s": float(a["simulated_time_s"]),
                         "wall_s": wall, "steps": steps, "sorts": sorts,
                         "steps_per_sort": round(steps / max(sorts, 1), 2),
@@ -222,7 +224,17 @@ def engine_configurations(cases, quick=False):
     # validation case 2 as the study runs it: piston with absorption, damping zone, a moored
     # free body (issue "Fast and accurate": 20 s of it at dx = 0.01 under 10 minutes)
     out.append((_scene(cases, "peng2013", dx), threads))
+    # validation cases 1 and 2 on the workflow's default numerics (h = 2.5 dx, symplectic,
+    # diffusion; benchmarks.numerics_sets "default"), which is what the profiles run
+    out += [(_default_scene(cases, name, dx), threads) for name in ("fixed_box", "peng2013")]
     return out
+
+
+def _default_scene(cases, name, dx):
+    from sphtank.benchmarks.numerics_sets import NUMERICS_SETS
+
+    numerics = {**NUMERICS_SETS["default"], "dx": dx}
+    return scenes.load(Path(cases) / f"{name}.yaml", {"numerics": numerics, "output": {"snapshot_times": []}})
 
 
 def engine_benchmark(cases, results, steps=200, quick=False, repeats=3):
@@ -233,7 +245,7 @@ def engine_benchmark(cases, results, steps=200, quick=False, repeats=3):
             runs.append(measure(scene, steps, threads))
     rows = [combine_repeats(runs) for runs in timings]
     for r in rows:
-        print(f"{r['case']:12s} dx={r['dx_m']} h/dx={r['h_over_dx']} threads={r['threads']}: "
+        print(f"{r['case']:12s} dx={r['dx_m']} h/dx={r['h_over_dx']} {r['integrator']} threads={r['threads']}: "
               f"{r['particles']} particles, median of {r['repeats']}: "
               f"{r['ms_per_step']:.2f} ms/step ({r['ms_per_step_min']:.2f}-{r['ms_per_step_max']:.2f}), "
               f"{r['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s, "
@@ -246,7 +258,8 @@ def engine_benchmark(cases, results, steps=200, quick=False, repeats=3):
     runs = workflow_runs(results)
     for r in rows:
         # with the re-sorts of the workflow's developed run of the same case and dx, if any
-        match = [w for w in runs if w["case"] == r["case"] and abs(w["dx_m"] - r["dx_m"]) < 1e-12]
+        match = [w for w in runs if w["case"] == r["case"] and abs(w["dx_m"] - r["dx_m"]) < 1e-12
+                 and abs(w["h_over_dx"] - r["h_over_dx"]) < 1e-9 and w["integrator"] == r["integrator"]]
         extra = ""
         if match:
             per_step = r["ms_per_step"] + r["ms_per_sort"] / match[0]["steps_per_sort"]
