@@ -9,6 +9,7 @@ scene: the paddle re-reflected 37 % of the wave that came back (32 % at the gaug
 velocity held 1.1 % of its variance above 3 wave frequencies after the ramp, 1.9 % while it
 only absorbed; now 3.4 % and under 0.01 %.
 """
+import numpy as np
 import pytest
 import xarray as xr
 
@@ -20,12 +21,24 @@ from sphtank.analysis.paddle import paddle_reflection
 DX = 0.02
 
 
-@pytest.fixture(scope="module", params=["piston", "flap"], ids=["piston_T1", "flap_T1"])
+@pytest.fixture(scope="module", params=["piston", "flap", "file"], ids=["piston_T1", "flap_T1", "file_T1"])
 def train(request, tmp_path_factory):
     # the flap hinged at the bed, absorbing at the still water level (method.md 8.18): measured
-    # 4.9 % (the piston 3.4 %), the one of the two nearest its bound
+    # 4.9 % (the piston 3.4 %), the one of the two nearest its bound. file: a piston driven by
+    # a motion file that holds the first-order train (8.19)
     period, paddle = 1.0, request.param
-    scene, timing = absorption.train_scene(period, DX, periods=8, paddle=paddle)
+    if paddle == "file":
+        from sphtank import scenes
+        from sphtank.solver.wavemakers import make
+
+        scene, timing = absorption.train_scene(period, DX, periods=8, paddle="piston", second_order=False)
+        theory = make(scene.wavemaker, scene.water.depth, scene.fluid.gravity, scene.numerics.h).piston
+        t = np.arange(0.0, scene.run.duration + 0.5, 0.005)
+        log = tmp_path_factory.mktemp("log") / "paddle.txt"
+        np.savetxt(log, np.c_[t, [theory.motion(s)[0] for s in t]], header="time_s displacement_m")
+        scene = scenes.replace(scene, wavemaker={"motion_file": str(log)})
+    else:
+        scene, timing = absorption.train_scene(period, DX, periods=8, paddle=paddle)
     out = tmp_path_factory.mktemp(f"train_{paddle}_T{period:g}")
     simulation.from_scene(scene, out).run()
     return scene, timing, xr.open_dataset(out / "run.nc", engine="netcdf4").load()

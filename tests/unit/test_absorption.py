@@ -168,3 +168,35 @@ def test_transfer_function_is_what_the_stepped_controller_does():
         c, s = np.cos(2 * math.pi * f * ts[late]), np.sin(2 * math.pi * f * ts[late])
         a, b = np.linalg.lstsq(np.c_[c, s], u[late], rcond=None)[0]
         assert complex(a, -b) / 1e-3 == pytest.approx(complex(paddle.response(f)), rel=0.01)
+
+
+@pytest.mark.parametrize("paddle", ["piston", "flap"])
+def test_a_file_driven_paddle_targets_the_wave_its_recorded_motion_makes(tmp_path, paddle):
+    """A motion file holding the theory paddle's own first-order motion (8.19): the file's
+    absorber finds its frequency, stroke and gain, and its target elevation at the gauge is
+    the theory absorber's to 0.1 % of the wave amplitude between the ramps (measured: 2e-5
+    for the piston, 4e-4 for the flap, whose theory takes tan theta where the file's arm
+    takes theta)."""
+    from sphtank.solver.wavemakers import AbsorbingFileFlap, AbsorbingFilePiston, AbsorbingFlap, FileMotion, Flap
+
+    T, b = 1.0, 0.1  # a 25-period train, ramped up and down over 2 periods, logged to 30 s
+    if paddle == "piston":
+        theory = Piston.for_wave(0.04, T, D, G, ramp_periods=2.0, second_order=False, periods=25)
+    else:
+        theory = Flap.for_wave(0.04, T, D, G, hinge_height=b, ramp_periods=2.0, periods=25)
+    t = np.arange(0.0, 30.0, 0.005)
+    path = tmp_path / "paddle.txt"
+    np.savetxt(path, np.c_[t, [theory.motion(s)[0] for s in t]])
+    points = gauge_points(0.1, 0.03, 0.03)
+    if paddle == "piston":
+        ref = AbsorbingPiston(theory, D, G, gauge_points=points)
+        got = AbsorbingFilePiston(FileMotion(path, D), D, G, gauge_points=points)
+    else:
+        ref = AbsorbingFlap(theory, D, G, gauge_points=points)
+        got = AbsorbingFileFlap(FileMotion(path, D, hinge_height=b), D, G, gauge_points=points)
+    assert got.piston.omega == pytest.approx(2 * math.pi / T, rel=0.005)
+    assert got.gain == pytest.approx(ref.gain, rel=0.01)
+    assert got.amplitude == pytest.approx(ref.amplitude, rel=0.01)
+    steady = np.arange(4.0, 23.0, 0.013)
+    err = [got.target_elevation(s) - ref.target_elevation(s) for s in steady]
+    assert np.max(np.abs(err)) < 0.001 * ref.amplitude

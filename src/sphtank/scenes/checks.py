@@ -130,9 +130,6 @@ def _check_wavemaker(doc: dict, problems: list) -> None:
                 problems.append(str(exc))
         ab = wm.get("absorption")
         if ab is not None:
-            if "motion_file" in wm and ab.get("enabled", True):
-                problems.append("wavemaker.absorption: only for a paddle driven by theory (a piston or a flap "
-                                "with wave_height and wave_period, no motion_file)")
             if ab.get("gauge_offset", 0.0) - 0.5 * ab.get("gauge_width", 0.0) < 0.0:
                 problems.append(f"wavemaker.absorption.gauge_width = {ab.get('gauge_width')!r}: the gauge would "
                                 f"reach behind the paddle face; must be <= 2 gauge_offset = "

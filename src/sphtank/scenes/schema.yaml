@@ -195,7 +195,7 @@ properties:
       absorption:
         type: object
         additionalProperties: false
-        description: active wave absorption of the piston or the flap after the ramp (docs/method.md 8.7-8.18)
+        description: "active wave absorption of the piston or the flap after the ramp (docs/method.md 8.7-8.18); for a motion_file paddle from ramp_periods periods after the file's first sample, at the file's frequency (wave_period where given, else its spectrum's peak) and first order (8.19)"
         properties:
           enabled: {type: boolean, default: true}
           controller: {enum: [resonant, plain], default: resonant, description: "resonant: eta_R filtered by a resonator at the wave's frequency and compensated there for the gauge's distance, the paddle's near field and the filters' lag (8.14-8.17); plain: (8.7-8.8) unfiltered, which reflects about a third of an incoming T = 1 s wave"}

@@ -158,11 +158,63 @@ class FromFile:
         return float(self.spline(t)), float(self.rate(t))
 
 
+class FileMotion(FromFile):
+    """A motion file as an absorber reads it (8.19): FromFile's motion, and what the absorber's
+    design needs of a paddle: its angular frequency `omega` (wavemaker.wave_period where the
+    scene gives it, else the peak of the record's spectrum), its stroke at the still water
+    level (twice the median envelope |X^| where it is within 10 % of its largest; a flap's
+    angle times its arm d - b), and the motion's complex amplitude from its velocity U and
+    acceleration A, X^ = -(A / omega^2 + i U / omega): exact for a sinusoid, for a slowly
+    ramped one the velocity's (f - i f'/omega) U_0 as the theory paddle's target takes it
+    (8.13), and zero where the paddle rests.  The absorption starts ramp_periods periods after
+    the record's first sample."""
+
+    def __init__(self, path, depth, hinge_height=None, period=None, ramp_periods=2.0):
+        super().__init__(path)
+        dt = float(np.min(np.diff(self.spline.x)))
+        grid = np.arange(self.t0, self.t1 + 0.5 * dt, dt)
+        x = self.spline(grid)
+        if period is None:
+            spectrum = np.abs(np.fft.rfft(x - x.mean()))
+            spectrum[0] = 0.0
+            period = grid.size * dt / int(np.argmax(spectrum))
+        self.omega = 2.0 * math.pi / period
+        self.arm = 1.0 if hinge_height is None else depth - hinge_height  # SWL displacement per unit motion
+        self.hinge_height = 0.0 if hinge_height is None else hinge_height
+        self.acceleration = self.spline.derivative(2)
+        envelope = np.abs(self.acceleration(grid) / self.omega**2 + 1j * self.rate(grid) / self.omega)
+        plateau = envelope >= 0.9 * envelope.max()  # the steady part, ramps left out
+        self.stroke = self.stroke_at_swl = 2.0 * float(np.median(envelope[plateau])) * self.arm
+        self.phase, self.ramp_shape = 0.0, "smoothstep"
+        self.ramp_time, self.stop_time = self.t0 + ramp_periods * period, math.inf
+
+    def complex_amplitude(self, t):
+        """X^ = -(A / omega^2 + i U / omega) at t (0 outside the record), in the motion's unit (m or rad)."""
+        if t <= self.t0 or t >= self.t1:
+            return 0j
+        w = self.omega
+        return complex(-float(self.acceleration(t)) / (w * w), -float(self.rate(t)) / w)
+
+
+def _absorber_options(ab, h):
+    return dict(gauge_points=gauge_points(ab["gauge_offset"], ab["gauge_width"], h),
+                controller=ab["controller"], gain=ab["gain"], drift_periods=ab["drift_periods"],
+                limit_acceleration=ab["limit_acceleration"], bandwidth=ab["bandwidth"],
+                filter_order=ab["filter_order"], filter_cutoff=ab["filter_cutoff"])
+
+
 def make(wm, depth, g, h=None):
     """The motion of a scene's wavemaker section (config.Wavemaker); h (m), the smoothing
     length, spaces the absorption gauge's points."""
+    ab = wm.absorption
+    absorbing = ab is not None and ab.get("enabled", False)
     if wm.motion_file is not None:
-        return FromFile(wm.motion_file)
+        if not absorbing:
+            return FromFile(wm.motion_file)
+        flap = wm.type == "flap"
+        motion = FileMotion(wm.motion_file, depth, hinge_height=wm.hinge_height if flap else None,
+                            period=wm.wave_period, ramp_periods=wm.ramp_periods)
+        return (AbsorbingFileFlap if flap else AbsorbingFilePiston)(motion, depth, g, **_absorber_options(ab, h))
     if wm.type == "flap":
         paddle = Flap.for_wave(wm.wave_height, wm.wave_period, depth, g, hinge_height=wm.hinge_height,
                                ramp_periods=wm.ramp_periods, stroke=wm.stroke, phase=wm.phase,
@@ -173,13 +225,9 @@ def make(wm, depth, g, h=None):
                                  second_order=wm.second_order, stroke=wm.stroke, phase=wm.phase,
                                  periods=wm.periods, ramp_shape=wm.ramp_shape)
         absorber, order = AbsorbingPiston, {"second_order": wm.second_order}
-    ab = wm.absorption
-    if ab is None or not ab.get("enabled", False):
+    if not absorbing:
         return paddle
-    return absorber(paddle, depth, g, gauge_points=gauge_points(ab["gauge_offset"], ab["gauge_width"], h),
-                    controller=ab["controller"], gain=ab["gain"], drift_periods=ab["drift_periods"],
-                    limit_acceleration=ab["limit_acceleration"], bandwidth=ab["bandwidth"],
-                    filter_order=ab["filter_order"], filter_cutoff=ab["filter_cutoff"], **order)
+    return absorber(paddle, depth, g, **_absorber_options(ab, h), **order)
 
 
 def gauge_points(offset, width, h):
@@ -372,3 +420,31 @@ class AbsorbingFlap(AbsorbingPiston):
         arm = self.depth - self.piston.hinge_height
         return (theta + (self.deviation + (t - self.t_step) * self.correction) / arm,
                 rate + self.correction / arm)
+
+
+class _FileTarget:
+    """The target elevation of a file-driven absorber (8.19): the progressive wave and the
+    near field that the recorded motion makes at the gauge, by the paddle's linear transfer at
+    the record's frequency applied to its complex amplitude; first order only."""
+
+    def target_elevation(self, t):
+        p = self.piston
+        k, xs = self.wavenumber, self.gauge_points
+        period = 2.0 * math.pi / p.omega
+        wave = complex(np.mean(np.exp(-1j * k * xs)))
+        near = complex(np.mean(self._near_field(xs, period)))
+        # a motion sin(w t) has X^ = -i e^{i w t}; its wave is m1 S/2 cos(w t - k x). The
+        # progressive wave's envelope arrives a group delay late, its phase is e^{-i k x}'s:
+        # X^(t - t_g) e^{i w t_g} is the motion's carrier at t with the envelope of t - t_g
+        lead = 1j * self._height_to_stroke(k) * p.arm
+        delayed = p.complex_amplitude(t - self.group_delay) * complex(math.cos(p.omega * self.group_delay),
+                                                                      math.sin(p.omega * self.group_delay))
+        return (lead * (delayed * wave + p.complex_amplitude(t) * near)).real
+
+
+class AbsorbingFilePiston(_FileTarget, AbsorbingPiston):
+    """A file-driven piston with the piston's absorption (8.7-8.17, 8.19)."""
+
+
+class AbsorbingFileFlap(_FileTarget, AbsorbingFlap):
+    """A file-driven flap with the flap's absorption (8.18, 8.19)."""
