@@ -79,6 +79,47 @@ def test_the_comparison_recovers_known_harmonics():
     assert abs(rows["roll phase"]["sph_minus_measured"]) <= 180.0
 
 
+def test_the_drift_force_is_the_momentum_flux_the_laboratory_computed():
+    """Method 9.7 against the laboratory's own drift coefficient from its K_R and K_T
+    (drift_coef_from_Kr_Kt_momentum_flux, computed independently of this code), and Maruo's
+    deep-water limit: a wall (K_R = 1, K_T = 0) in deep water feels (1/2) rho g a^2."""
+    from sphtank.theory.linear_waves import drift_force_coefficient, mean_drift_force
+
+    checked = 0
+    for ref in sundsdal.read_csv(REFERENCE / "body_runs.csv"):
+        if np.isfinite(ref["drift_coef_from_Kr_Kt_momentum_flux"]):
+            c = drift_force_coefficient(ref["T_meas_s"], D, ref["Kr_MF_WP234"], ref["Kt_WP6"])
+            assert c == pytest.approx(ref["drift_coef_from_Kr_Kt_momentum_flux"], rel=2e-3), ref["run"]
+            checked += 1
+    assert checked >= 10
+    assert mean_drift_force(0.01, 0.5, 10.0, 1.0, 0.0) == pytest.approx(0.5 * 1000.0 * 9.81 * 1e-4, rel=1e-9)
+    # a transparent body feels nothing; shallow water carries more momentum (the factor 3/2)
+    assert drift_force_coefficient(1.0, 0.6, 0.0, 1.0) == pytest.approx(0.0, abs=1e-12)
+    assert drift_force_coefficient(20.0, 0.1, 1.0, 0.0) == pytest.approx(3.0, rel=1e-3)
+
+
+def test_the_drift_force_row_is_the_rigs_mean_force_and_the_theorys():
+    """SPH's drift force is minus the rig's mean horizontal force over the window; the theory's
+    mean sway is its momentum-flux drift force over the rig's sway spring."""
+    from sphtank.theory.linear_waves import mean_drift_force
+
+    ref = sundsdal.reference_run(REFERENCE, "3101_3")
+    motions = {"sway": (0.004, 0.0046, -60.0), "heave": (-0.001, 0.0037, -114.0), "roll": (0.002, 0.0045, 170.0)}
+    empty, body = _records(motions, K_R=0.4, K_T=0.55)
+    t = body.time.values
+    body["rig_force_x"] = (("time", "body"), (-0.45 + 0.3 * np.sin(2 * np.pi * t / T))[:, None])
+    rows = {r["quantity"]: r for r in sundsdal.compare(ref, body, empty, D, SECTION)}
+    assert rows["drift force"]["sph"] == pytest.approx(0.45, abs=0.01)
+    assert rows["drift force"]["independent"] == pytest.approx(ref["drift_force_per_m_N_m"])
+    th = sundsdal.theory_raos(T, D, **SECTION)
+    drift = mean_drift_force(A, T, D, th["K_R"][0], th["K_T"][0])
+    assert rows["drift force"]["theory"] == pytest.approx(drift, rel=1e-9)
+    assert rows["mean sway"]["theory"] == pytest.approx(drift / SECTION["sway_stiffness"], rel=1e-9)
+    assert rows["mean sway"]["independent"] == pytest.approx(ref["sway_mean_spring_m"])
+    # without a rig there is no measured force to compare
+    assert np.isnan(sundsdal.sph_drift_force(body.drop_vars("rig_force_x"), (10.0, 20.0)))
+
+
 def test_the_rectangle_theory_follows_a_long_wave():
     """Far above its heave and roll periods (about 1.2 s) the section rides the wave: heave/a
     and roll/(k a) tend to 1 in phase with the crest, and the wave passes (K_T -> 1)."""

@@ -10,7 +10,9 @@ What is compared, per run (method.md 9 for the fits):
   wavenumber (8.1);
 - their phases, in degrees, leading the incident crest at the model's centre (the
   laboratory's convention; the SPH crest from the empty run's gauge at the body centre);
-- the mean offsets over the window;
+- the mean offsets over the window, and the mean drift force (the rig's mean force, N/m),
+  the theory's from the waves' momentum flux (method.md 9.7) with the theory's K_R and K_T,
+  its mean sway that force over the sway spring;
 - K_R from the gauges upstream of the model (Mansard & Funke, the laboratory's WP2-WP4)
   and K_T = the first-harmonic amplitude at WP6 over a, as the laboratory defines it;
 - the laboratory's two estimates of each motion (the camera, and the accelerometer or the
@@ -32,7 +34,7 @@ import numpy as np
 
 from sphtank.analysis.harmonics import harmonic
 from sphtank.analysis.reflection import mansard_funke
-from sphtank.theory.linear_waves import wavenumber
+from sphtank.theory.linear_waves import mean_drift_force, wavenumber
 
 DOFS = ("sway", "heave", "roll")
 # the laboratory's columns of each dof's first harmonic: (camera, independent estimate)
@@ -42,7 +44,10 @@ AMPLITUDE_COLUMNS = {"sway": ("sway_amp_cam_m", "sway_amp_spring_m"),
 PHASE_COLUMNS = {"sway": ("sway_phase_cam_deg", "sway_phase_spring_deg"),
                  "heave": ("heave_phase_cam_deg", "heave_phase_acc_deg"),
                  "roll": ("roll_phase_cam_deg", "roll_phase_acc_deg")}
-MEAN_COLUMNS = {"sway": "sway_mean_cam_m", "heave": "heave_mean_cam_m", "roll": "roll_mean_cam_rad"}
+# the mean offsets: (camera, independent estimate); the sway spring's is the drift force over its stiffness
+MEAN_COLUMNS = {"sway": ("sway_mean_cam_m", "sway_mean_spring_m"), "heave": ("heave_mean_cam_m", None),
+                "roll": ("roll_mean_cam_rad", None)}
+DRIFT_COLUMN = "drift_force_per_m_N_m"  # the mean spring force per metre of the section, N/m
 
 
 def read_csv(path) -> list[dict]:
@@ -105,6 +110,17 @@ def body_motions(run, period: float, window, crest_phase: float, body: int = 0) 
         fit = harmonic(t, run[dof].isel(body=body).values, period, window=window)
         out[dof] = Motion(float(fit.amplitude[0]), _lead_deg(crest_phase, float(fit.phase[0])), float(fit.mean))
     return out
+
+
+def sph_drift_force(run, window, body: int = 0) -> float:
+    """The mean horizontal force (N/m, down-wave positive) the waves put on a body held by its
+    rig over the window (s): minus the rig's mean horizontal force (`rig_force_x`); NaN
+    for a run without a rig."""
+    if "rig_force_x" not in run:
+        return float("nan")
+    t = run.time.values
+    inside = (t >= window[0]) & (t <= window[1])
+    return -float(np.mean(run.rig_force_x.isel(body=body).values[inside]))
 
 
 def reflection_transmission(run, period: float, depth: float, window, a_incident: float,
@@ -182,8 +198,13 @@ def compare(reference: dict, body_run, empty_run, depth: float, section: dict, c
     for dof in DOFS:
         cam_p, ind_p = (float(reference[c]) for c in PHASE_COLUMNS[dof])
         row(f"{dof} phase", "deg", motions[dof].lead_deg, cam_p, ind_p, theory[dof][1])
+    drift = float(mean_drift_force(a, period, depth, theory["K_R"][0], theory["K_T"][0]))
+    spring = section.get("sway_stiffness", 0.0)
+    mean_theory = {"sway": drift / spring if spring > 0 else float("nan"), "heave": float("nan"), "roll": float("nan")}
     for dof, unit in zip(DOFS, ("m", "m", "rad")):
-        row(f"mean {dof}", unit, motions[dof].mean, float(reference[MEAN_COLUMNS[dof]]), float("nan"))
+        cam, ind = (float(reference[c]) if c else float("nan") for c in MEAN_COLUMNS[dof])
+        row(f"mean {dof}", unit, motions[dof].mean, cam, ind, mean_theory[dof])
+    row("drift force", "N/m", sph_drift_force(body_run, window), float("nan"), float(reference[DRIFT_COLUMN]), drift)
     K_R, K_T = reflection_transmission(body_run, period, depth, window, a)
     row("K_R", "-", K_R, float(reference["Kr_MF_WP234"]), float("nan"), theory["K_R"][0])
     row("K_T", "-", K_T, float(reference["Kt_WP6"]), float("nan"), theory["K_T"][0])
@@ -193,7 +214,8 @@ def compare(reference: dict, body_run, empty_run, depth: float, section: dict, c
 def theory_against_measurement(directory, depth: float, section: dict, config: str = "B_free_3dof") -> list:
     """For each body run of one configuration (series B: free in 3 dof): the period, and the
     rectangle theory's heave/a, roll/(k a) and sway/a beside the camera's and the independent
-    estimate's (the theory line of the comparison, before any SPH run)."""
+    estimate's, its K_R and mean drift force (N/m) beside the measured (the theory line of
+    the comparison, before any SPH run)."""
     rows = []
     for ref in read_csv(Path(directory) / "body_runs.csv"):
         if ref["config"] != config:
@@ -205,6 +227,12 @@ def theory_against_measurement(directory, depth: float, section: dict, config: s
                                 ("sway", ("sway_RAO_cam", "sway_RAO_spring"))):
             row.update({f"{dof}_theory": th[dof][0], f"{dof}_camera": float(ref[cam]),
                         f"{dof}_independent": float(ref[ind])})
+        # the mean drift force (N/m) on the laboratory's incident amplitude, the theory's from
+        # its own K_R and K_T (method.md 9.7), the measured from the springs' mean force
+        row.update({"drift_theory": float(mean_drift_force(ref["a_inc_m"], row["period_s"], depth, th["K_R"][0],
+                                                           th["K_T"][0])),
+                    "drift_independent": float(ref[DRIFT_COLUMN]),
+                    "K_R_theory": th["K_R"][0], "K_R_measured": float(ref["Kr_MF_WP234"])})
         rows.append(row)
     return rows
 
@@ -230,4 +258,6 @@ if __name__ == "__main__":  # python -m sphtank.analysis.sundsdal config/referen
     for r in theory_against_measurement(sys.argv[1], scene.water.depth, section_of(scene)):
         print(f"{r['run']}  T = {r['period_s']:.3f} s  H = {r['height_m']:.4f} m  "
               + "  ".join(f"{d} {r[d + '_theory']:.3f} ({r[d + '_camera']:.3f}, {r[d + '_independent']:.3f})"
-                          for d in ("heave", "roll", "sway")))
+                          for d in ("heave", "roll", "sway"))
+              + f"  K_R {r['K_R_theory']:.2f} ({r['K_R_measured']:.2f})"
+              + f"  drift {r['drift_theory']:.3f} ({r['drift_independent']:.3f}) N/m")

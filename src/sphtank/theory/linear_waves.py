@@ -385,6 +385,24 @@ def stokes2_elevation(x, t, H, T, d, g=G):
     return _out(0.5 * H * np.cos(theta) + coeff * np.cos(2.0 * theta))
 
 
+def drift_force_coefficient(period, depth, K_R, K_T, g=G):
+    """The mean horizontal drift force on a 2D body over (1/2) rho g a^2, from the waves'
+    momentum flux (method.md 9.7, Longuet-Higgins 1977): (1/2 + 2kd / sinh 2kd)
+    (1 + K_R^2 - K_T^2), k from (8.1); K_R^2 in deep water without loss (Maruo 1960)."""
+    k = np.asarray(wavenumber(period, depth, g))
+    flux = 0.5 + _two_x_over_sinh_two_x(k * np.asarray(depth, dtype=float))
+    K_R, K_T = np.asarray(K_R, dtype=float), np.asarray(K_T, dtype=float)
+    return _out(flux * (1.0 + K_R**2 - K_T**2))
+
+
+def mean_drift_force(a, period, depth, K_R, K_T, rho=1000.0, g=G):
+    """The mean horizontal drift force (N per metre of crest, down-wave positive) of
+    incident waves of amplitude a (m) on a 2D body reflecting K_R and transmitting K_T
+    (method.md 9.7), rho the water's density (kg/m^3)."""
+    coefficient = np.asarray(drift_force_coefficient(period, depth, K_R, K_T, g))
+    return _out(0.5 * rho * g * np.asarray(a, dtype=float) ** 2 * coefficient)
+
+
 def breaking_limit(T, d, g=G):
     """Miche's limiting wave height H_max = 0.142 L tanh(kd) (m), L and k from (8.1)."""
     d = _positive("d", d)
