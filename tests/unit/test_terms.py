@@ -110,6 +110,33 @@ def test_density_diffusion_by_hand_and_silent_on_a_hydrostatic_profile():
     assert terms.density_diffusion(rho_i, rho_i + 1.0, 0.0, f, R2, ETA2, m_j, hydro_c) > 0
 
 
+def test_the_hydrostatic_gradient_is_the_tait_columns_at_the_particles_density():
+    """hydrostatic_gradient (3.7) is d rho / d z of a column at rest under the Tait equation,
+    rho g / (dp/d rho), at particle i's density: by a central difference of tait_density,
+    at the surface (rho0 g / c0^2) and 0.6 m down, where it is 5 % less; a pair whose
+    densities differ by that step diffuses nothing, where rho0 g / c0^2 would diffuse."""
+    from sphtank.solver.kernels.eos import tait_density
+
+    rho0, g, gamma, d = 1000.0, 9.81, 7.0, 0.6
+    c0 = 10.0 * (g * d) ** 0.5
+    b = rho0 * c0**2 / gamma
+    hydro_c = rho0 * g / c0**2
+    for depth in (0.0, d):
+        p = rho0 * g * depth
+        rho = tait_density(p, rho0, b, gamma)
+        cs = c0 * (rho / rho0) ** (0.5 * (gamma - 1.0))
+        dp = 1.0
+        drho_dp = (tait_density(p + dp, rho0, b, gamma) - tait_density(p - dp, rho0, b, gamma)) / (2.0 * dp)
+        got = terms.hydrostatic_gradient(hydro_c, rho, rho0, c0, cs)
+        assert got == pytest.approx(rho * g * drho_dp, rel=1e-7)
+    assert got == pytest.approx(0.95 * hydro_c, rel=0.01)  # the bed of a 0.6 m column, c0 = 10 sqrt(g d)
+    f = terms.wendland_gradient(terms.kernel_shape(Q), FC)
+    j_above = rho + got * DY  # DY < 0: j above i, lighter by the column's own step
+    local = terms.density_diffusion(rho, j_above, DY, f, R2, ETA2, 0.0225, got)
+    linear = terms.density_diffusion(rho, j_above, DY, f, R2, ETA2, 0.0225, hydro_c)
+    assert abs(local) < 1e-10 * abs(linear) and abs(linear) > 0  # round-off of rho ~ 1006 kg/m3
+
+
 def test_molteni_colagrossi_diffusion_is_the_plain_difference_and_smooths_a_hydrostatic_step():
     """Molteni & Colagrossi (2009) is (3.7) with hydro_c = 0: the plain density difference,
     so the hydrostatic step between two particles at different heights diffuses (the form's

@@ -21,7 +21,8 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit, prange
 
-from sphtank.solver.kernels.terms import (boundary_pressure, continuity, density_diffusion, kernel_shape,
+from sphtank.solver.kernels.terms import (boundary_pressure, continuity, density_diffusion, hydrostatic_gradient,
+                                          kernel_shape,
                                           momentum_coefficient, monaghan_viscosity, renormalisation_terms,
                                           renormalised_density_diffusion, shepard_volume_weight,
                                           viscosity_mu, wendland, wendland_gradient, xsph_weight)
@@ -61,7 +62,7 @@ class Constants(NamedTuple):
     xsph: float  # XSPH epsilon (0 = off)
     ddt: float  # delta-SPH density diffusion coefficient delta (0 = off)
     ddt_c: float  # delta h c0 * 2, m^2/s
-    hydro_c: float  # rho0 g / c0^2, kg/m4 (hydrostatic part removed from the diffusion)
+    hydro_c: float  # rho0 g / c0^2, kg/m4: the hydrostatic density gradient at the surface (3.7)
     x0: float  # cell grid origin, m
     y0: float
     inv_s: float  # 1 / cell size, 1/m
@@ -314,6 +315,7 @@ def _fluid_sums(i, x, y, vx, vy, rho, mass, p_over_rho2, cs, kind, nbr, nb, cons
     rhoi = rho[i]
     p_over_rho2_i = p_over_rho2[i]
     csi = cs[i]
+    hydro_i = hydrostatic_gradient(const.hydro_c, rhoi, const.rho0, const.c0, csi)
     d_rho = 0.0
     a_x = 0.0
     a_y = 0.0
@@ -349,7 +351,7 @@ def _fluid_sums(i, x, y, vx, vy, rho, mass, p_over_rho2, cs, kind, nbr, nb, cons
         wv = xsph_weight(w, mj, rhoi, rhoj) * fl
         s_x -= wv * dvx
         s_y -= wv * dvy
-        dd += density_diffusion(rhoi, rhoj, dy, fw, r2, const.eta2, mj, const.hydro_c) * fl
+        dd += density_diffusion(rhoi, rhoj, dy, fw, r2, const.eta2, mj, hydro_i) * fl
     return (d_rho, a_x, a_y, np.sqrt(np.sqrt(np.sqrt(mum))),
             const.xsph * s_x, const.xsph * s_y, const.ddt_c * dd)
 

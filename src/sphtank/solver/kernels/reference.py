@@ -6,10 +6,10 @@ from numba import njit, prange
 
 from sphtank.solver.kernels.rates import (ANTUONO, B_COUNT, B_MW, B_PW, B_RHO, B_VW, B_Y, N_BSUM,
                                           RENORMALISATION_MIN_DET)
-from sphtank.solver.kernels.terms import (boundary_pressure, continuity, density_diffusion, kernel_shape,
-                                          momentum_coefficient, monaghan_viscosity, renormalised_density_diffusion,
-                                          shepard_volume_weight, viscosity_mu, wendland, wendland_gradient,
-                                          xsph_weight)
+from sphtank.solver.kernels.terms import (boundary_pressure, continuity, density_diffusion, hydrostatic_gradient,
+                                          kernel_shape, momentum_coefficient, monaghan_viscosity,
+                                          renormalised_density_diffusion, shepard_volume_weight, viscosity_mu,
+                                          wendland, wendland_gradient, xsph_weight)
 from sphtank.solver.kinds import BODY, FLUID
 
 
@@ -23,7 +23,7 @@ def pair_rates_reference(state, cells, const, rates):
         (gravity is added by the caller; for body particles this is the force (6.1) / m_i)
         XSPH drift  eps sum_j (m_j / rhobar_ij) (v_j - v_i) W_ij over fluid j     (3.6)
         optional density diffusion between fluid particles (delta-SPH; not in the paper):
-            + delta h c0 sum_j 2 (rho_j - rho_i - rho0 g (y_i - y_j)/c0^2) (r_ji . grad W_ij)/(r^2 + eta^2) V_j
+            + delta h c0 sum_j 2 (rho_j - rho_i - G_i (y_i - y_j)) (r_ji . grad W_ij)/(r^2 + eta^2) V_j
     Boundary particles i: continuity from fluid and body neighbours only, plus the sums
         over fluid neighbours used by the density correction (5.2-5.7) in bsum.
     A boundary particle whose 2h block holds no fluid is skipped (all rates zero).
@@ -123,7 +123,9 @@ def pair_rates_reference(state, cells, const, rates):
                                      + (state.grad_rho_y[i] + state.grad_rho_y[j]) * dy)
                         d_rho += const.ddt_c * renormalised_density_diffusion(rhoi, rho[j], gdr, fw, r2, const.eta2, mj)
                     elif const.ddt > 0.0 and kj == FLUID and ki == FLUID:
-                        d_rho += const.ddt_c * density_diffusion(rhoi, rho[j], dy, fw, r2, const.eta2, mj, const.hydro_c)
+                        d_rho += const.ddt_c * density_diffusion(rhoi, rho[j], dy, fw, r2, const.eta2, mj,
+                                                                 hydrostatic_gradient(const.hydro_c, rhoi, const.rho0,
+                                                                                      const.c0, csi))
                     mu = viscosity_mu(const.h, vdotr, r2, const.eta2)
                     if abs(mu) > mum:
                         mum = abs(mu)

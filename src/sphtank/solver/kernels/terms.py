@@ -69,12 +69,24 @@ def xsph_weight(w_ij, m_j, rho_i, rho_j):
 
 
 @njit(cache=True, inline="always")
-def density_diffusion(rho_i, rho_j, dy, f_ij, r2, eta2, m_j, hydro_c):
-    """-(rho_j - rho_i - rho0 g (y_i - y_j)/c0^2) (r_ij . grad_i W_ij)/(r^2 + eta^2) V_j:
+def density_diffusion(rho_i, rho_j, dy, f_ij, r2, eta2, m_j, hydro_i):
+    """-(rho_j - rho_i - G_i (y_i - y_j)) (r_ij . grad_i W_ij)/(r^2 + eta^2) V_j:
     one fluid neighbour's share of the delta-SPH diffusion (3.7), before its factor
-    2 delta h c0; hydro_c = rho0 g / c0^2 takes the hydrostatic part out
-    (r_ij . grad_i W_ij = F_ij r^2)."""
-    return -((rho_j - rho_i - hydro_c * dy) * f_ij * r2 / (r2 + eta2) * m_j / rho_j)
+    2 delta h c0; hydro_i = G_i, the hydrostatic density gradient at i
+    (hydrostatic_gradient; 0 for Molteni & Colagrossi's form), takes the hydrostatic part
+    out (r_ij . grad_i W_ij = F_ij r^2)."""
+    return -((rho_j - rho_i - hydro_i * dy) * f_ij * r2 / (r2 + eta2) * m_j / rho_j)
+
+
+@njit(cache=True, inline="always")
+def hydrostatic_gradient(hydro_c, rho_i, rho0, c0, cs_i):
+    """rho_i g / c_i^2 = (rho0 g / c0^2)(rho_i / rho0)(c0 / c_i)^2: the hydrostatic density
+    gradient (kg/m4) of the Tait equation at particle i's density and sound speed c_i (2.4),
+    the hydrostatic part (3.7) takes out of the diffusion; hydro_c = rho0 g / c0^2 (0 for
+    Molteni & Colagrossi's form).  At the bed of a column of depth d it is
+    (1 + g d / c0^2)^(2 - gamma) of hydro_c, 0.95 with c0 = 10 sqrt(g d)."""
+    r = c0 / cs_i
+    return hydro_c * (rho_i / rho0) * r * r
 
 
 @njit(cache=True, inline="always")
