@@ -163,3 +163,26 @@ def test_cli_refuses_a_finished_out_and_starts_again_with_force(tmp_path, load_c
     assert (tmp_path / "out" / "run.nc").stat().st_mtime_ns != stamp
     resume = _run(scene, tmp_path / "out2", env, "--resume")
     assert resume.wait(timeout=600) == 2 and "no interrupted run" in resume.stderr.read().decode()
+
+
+def test_a_run_imports_its_kernel_modules_at_its_start_not_its_end(tmp_path, load_case, monkeypatch):
+    """run.nc records how many kernels came from numba's cache, which needs every kernel
+    module imported. Imported first at the run's end, a module edited during a long run
+    (here: any import failing) stopped the finished run from writing anything at all."""
+    import pkgutil
+
+    from sphtank.solver import kernels
+
+    kernels._dispatchers.cache_clear()  # as in a fresh process
+    scene = load_case("still_water", numerics={"dx": 0.04}, run={"duration": 0.02},
+                      output={"every": 0.01, "snapshot_times": []})
+    sim = simulation.from_scene(scene, tmp_path)
+
+    def edited_mid_run(*args, **kwargs):  # finding the kernel modules now fails
+        raise ImportError("cannot import name 'x' from 'sphtank.solver.kernels.terms' (edited during the run)")
+
+    monkeypatch.setattr(pkgutil, "iter_modules", edited_mid_run)
+    sim.run()
+    run = xr.open_dataset(tmp_path / "run.nc", engine="netcdf4")
+    assert run.attrs["status"] == "completed" and run.sizes["time"] == 3
+    assert run.attrs["numba_kernels_from_cache"] + run.attrs["numba_kernels_compiled"] > 0

@@ -187,6 +187,10 @@ class Simulation:
         self.status = "not started"
         self.stop_requested = ""  # set by request_stop (a signal): stop after this step
         self.provenance = None  # output.provenance() as the run (or resume) starts
+        # every kernel module imported now, while the source is the run's: the end of the run
+        # then only reads their counters (run_attrs), so a module edited during a long run
+        # cannot stop it from writing its results
+        cache_use()
         sc = model.scene
         self._guard_limits = checks.GuardLimits(sc.fluid.reference_density, sc.numerics.density_bound,
                                                 model.bounds[0], model.bounds[1], model.bounds[2],
