@@ -22,10 +22,10 @@ import numpy as np
 from numba import njit, prange
 
 from sphtank.solver.kernels.terms import (boundary_pressure, continuity, density_diffusion, hydrostatic_gradient,
-                                          kernel_shape,
-                                          momentum_coefficient, monaghan_viscosity, renormalisation_terms,
-                                          renormalised_density_diffusion, shepard_volume_weight,
-                                          viscosity_mu, wendland, wendland_gradient, xsph_weight)
+                                          kernel_shape, momentum_coefficient, monaghan_viscosity,
+                                          renormalisation_terms, renormalised_density_diffusion,
+                                          shepard_volume_weight, viscosity_mu, wendland, wendland_gradient,
+                                          xsph_weight)
 from sphtank.solver.kinds import BODY, FLUID
 
 # numerics.density_diffusion_form as the kernels see it (Constants.ddt_form): Molteni &
