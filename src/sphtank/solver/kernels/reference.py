@@ -87,6 +87,7 @@ def pair_rates_reference(state, cells, const, rates):
         rhoi = rho[i]
         p_over_rho2_i = p_over_rho2[i]
         csi = cs[i]
+        hydro_i = hydrostatic_gradient(const.hydro_c, rhoi, const.rho0, const.c0, csi)  # i's alone (3.7)
         a_x = 0.0
         a_y = 0.0
         d_rho = 0.0
@@ -123,9 +124,7 @@ def pair_rates_reference(state, cells, const, rates):
                                      + (state.grad_rho_y[i] + state.grad_rho_y[j]) * dy)
                         d_rho += const.ddt_c * renormalised_density_diffusion(rhoi, rho[j], gdr, fw, r2, const.eta2, mj)
                     elif const.ddt > 0.0 and kj == FLUID and ki == FLUID:
-                        d_rho += const.ddt_c * density_diffusion(rhoi, rho[j], dy, fw, r2, const.eta2, mj,
-                                                                 hydrostatic_gradient(const.hydro_c, rhoi, const.rho0,
-                                                                                      const.c0, csi))
+                        d_rho += const.ddt_c * density_diffusion(rhoi, rho[j], dy, fw, r2, const.eta2, mj, hydro_i)
                     mu = viscosity_mu(const.h, vdotr, r2, const.eta2)
                     if abs(mu) > mum:
                         mum = abs(mu)
