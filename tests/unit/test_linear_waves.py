@@ -223,3 +223,48 @@ def test_flap_near_field_is_the_projection_of_its_profile_on_the_modes(period, d
         assert lw.flap_near_field(x, period, depth, hinge, n_modes=40) == pytest.approx(e, abs=1e-7)
     m1 = 4 * np.sinh(k * depth) * k * i0 / (np.sinh(2 * k * depth) + 2 * k * depth)
     assert m1 == pytest.approx(lw.flap_height_to_stroke(k * depth, hinge / depth), rel=1e-7)
+
+
+# --- the front of a ramped wave train (8.20) -------------------------------------------
+
+def test_a_ramped_train_at_the_paddle_is_the_ramped_motion_times_the_transfer_function():
+    """At x = 0 in deep water (d = 5 m, T = 1 s: the piston's transfer function 2 over the
+    band round the wave's frequency) the wave is the paddle's own ramped sinusoid (8.6): to
+    2e-4 after the ramp, to 5e-3 during it (the ramp's low-frequency sidebands see a
+    transfer function below 2)."""
+    t = np.arange(0.0, 20.0, 1.0 / 32)
+    eta = lw.ramped_front(0.0, t, 1.0, 5.0, 2.0)
+    tau = np.clip(t / 2.0, 0.0, 1.0)
+    error = np.abs(eta - tau * tau * (3 - 2 * tau) * np.sin(2 * np.pi * t))
+    assert np.max(error[t >= 4.0]) < 2e-4 and np.max(error) < 5e-3
+
+
+@pytest.mark.parametrize("paddle", ["piston", "flap"])
+def test_a_ramped_front_travels_at_the_group_speed_and_settles_to_the_progressive_wave(paddle):
+    """Down the tank the front's half height passes at the ramp's middle plus x / Cg (within a
+    period: the group speed of (8.1)), and once settled the train is sin(omega t - k x) of
+    unit amplitude four periods after the settling time (within 1 %)."""
+    x, T, ramp = 5.0, 1.0, 2.0
+    t = np.arange(0.0, 40.0, T / 64)
+    eta = lw.ramped_front(x, t, T, D, ramp, paddle=paddle)
+    per = 64
+    amp = np.array([np.abs(np.dot(eta[i:i + per], np.exp(-2j * np.pi * np.arange(per) / per))) * 2 / per
+                    for i in range(0, len(t) - per, per // 4)])
+    half = t[np.argmax(amp > 0.5) * (per // 4) + per // 2]
+    assert half == pytest.approx(ramp / 2 + x / lw.group_speed(T, D), abs=T)
+    settled = lw.front_settled_time(x, T, D, ramp, tolerance=0.005, paddle=paddle)
+    assert settled > ramp + x / lw.group_speed(T, D)  # the front's tail lags its middle
+    late = t >= settled + 4 * T
+    k = lw.wavenumber(T, D)
+    assert np.max(np.abs(eta[late] - np.sin(2 * np.pi * t[late] / T - k * x))) < 0.01
+
+
+def test_the_front_settles_later_the_farther_it_travels_and_overshoots_on_its_way():
+    """A dispersive front spreads as it travels (its settling time grows faster than x / Cg
+    alone would give) and overshoots the steady height by more than 5 % before it settles."""
+    times = [lw.front_settled_time(x, 1.0, D, 2.0) for x in (2.0, 5.0, 10.0)]
+    assert times[0] < times[1] < times[2]
+    cg = lw.group_speed(1.0, D)
+    assert times[2] - 10.0 / cg > times[0] - 2.0 / cg
+    t = np.arange(0.0, 30.0, 1.0 / 64)
+    assert np.max(np.abs(lw.ramped_front(10.0, t, 1.0, D, 2.0))) > 1.05

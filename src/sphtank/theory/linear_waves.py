@@ -403,6 +403,78 @@ def mean_drift_force(a, period, depth, K_R, K_T, rho=1000.0, g=G):
     return _out(0.5 * rho * g * np.asarray(a, dtype=float) ** 2 * coefficient)
 
 
+def _ramp_shape(t, ramp_time, shape):
+    """The paddle's ramp f(t) of (8.6), vectorised: smoothstep or linear, 1 after ramp_time."""
+    tau = np.clip(np.asarray(t, dtype=float) / ramp_time, 0.0, 1.0) if ramp_time > 0 else np.ones_like(t)
+    if shape == "smoothstep":
+        return tau * tau * (3.0 - 2.0 * tau)
+    if shape == "linear":
+        return tau
+    raise ValueError(f"ramp_shape must be 'smoothstep' or 'linear' (got {shape!r})")
+
+
+def ramped_front(x, t, period, depth, ramp_time, ramp_shape="smoothstep", paddle="piston",
+                 hinge_ratio=0.0, g=G):
+    """The linear surface elevation at distance x (m) from a paddle at rest until t = 0 that
+    then ramps a sinusoid of this period up over ramp_time (s): eta(x, t) over the steady
+    progressive wave's amplitude, at times t (s) (method.md 8.20).
+
+    Each frequency of the ramped paddle motion f(t) sin(omega t) (8.6) sheds a progressive
+    wave of its own wavenumber (8.1) and transfer function (8.2, piston or flap with
+    hinge_ratio = b/d), so the front spreads as it travels at the group speed and
+    overshoots the steady height before it settles; the evanescent near field (8.13) is
+    left out, so x should be a depth or more.  Computed by a discrete Fourier transform of a
+    record four times longer than the latest time asked for, the paddle ramped down again at
+    its middle, so that nothing wraps round into the times asked for.
+    """
+    if paddle not in ("piston", "flap"):
+        raise ValueError(f"paddle must be 'piston' or 'flap' (got {paddle!r})")
+    t = np.asarray(t, dtype=float)
+    x = float(x)
+    omega0 = 2.0 * np.pi / float(_positive("period", period))
+    depth = float(_positive("depth", depth))
+    dt = float(period) / 32.0
+    n = 1 << int(np.ceil(np.log2(4.0 * (float(t.max(initial=0.0)) + ramp_time + 20.0 * period) / dt)))
+    s = np.arange(n) * dt
+    stop = 0.5 * n * dt
+    motion = (_ramp_shape(s, ramp_time, ramp_shape) * _ramp_shape(stop + ramp_time - s, ramp_time, ramp_shape)
+              * np.sin(omega0 * s))
+    spectrum = np.fft.rfft(motion)
+    omega = 2.0 * np.pi * np.fft.rfftfreq(n, dt)
+    live = omega > 1e-3 * omega0
+    k = np.zeros_like(omega)
+    k[live] = wavenumber(2.0 * np.pi / omega[live], depth, g)
+
+    def transfer(kd):
+        if paddle == "piston":
+            return np.asarray(piston_height_to_stroke(kd))
+        return np.asarray(flap_height_to_stroke(kd, hinge_ratio))
+
+    gain = np.zeros_like(omega)
+    gain[live] = transfer(k[live] * depth)
+    gain /= float(transfer(wavenumber(period, depth, g) * depth))
+    eta = np.fft.irfft(spectrum * gain * np.exp(-1j * k * x), n)
+    return _out(np.interp(t, s, eta))
+
+
+def front_settled_time(x, period, depth, ramp_time, tolerance=0.005, ramp_shape="smoothstep",
+                       paddle="piston", hinge_ratio=0.0, g=G):
+    """The time (s) after which the first-harmonic amplitude of every whole period of the
+    ramped wave train of `ramped_front` at distance x (m) from the paddle stays within
+    `tolerance` of the steady wave's (method.md 8.20): the earliest start of an analysis
+    window at a gauge x from the paddle."""
+    travel = x / float(group_speed(period, depth, g))
+    t_end = 3.0 * travel + ramp_time + 30.0 * period
+    per = 32
+    t = np.arange(int(np.ceil(t_end / period)) * per) * (period / per)
+    eta = np.asarray(ramped_front(x, t, period, depth, ramp_time, ramp_shape, paddle, hinge_ratio, g))
+    phase = np.exp(-2j * np.pi * np.arange(per) / per)
+    starts = np.arange(0, len(t) - per, per // 4)
+    amplitude = np.array([2.0 * abs(np.dot(eta[i:i + per], phase)) / per for i in starts])
+    off = np.nonzero(np.abs(amplitude - 1.0) > tolerance)[0]
+    return 0.0 if len(off) == 0 else float(t[starts[off[-1]] + per // 4])
+
+
 def breaking_limit(T, d, g=G):
     """Miche's limiting wave height H_max = 0.142 L tanh(kd) (m), L and k from (8.1)."""
     d = _positive("d", d)
