@@ -39,15 +39,15 @@ def test_each_set_reaches_every_scene(name):
 def test_the_wave_gauges_span_six_wavelengths_all_steady_in_the_window():
     assert 6.0 <= ns.wavelengths_covered() < 6.2
     scene = ns.scene_for({"set": "paper", "metric": "waves_H08", "dx": 0.02}, "config/cases")
-    cg = linear_waves.group_speed(1.0, 0.6)
-    front_at_last = scene.wavemaker.ramp_periods * 1.0 + (ns.WAVE_GAUGES[-1] - 0.2) / cg
-    assert front_at_last + 2.0 <= ns.WAVE_WINDOW[0] and ns.WAVE_GAUGES[-1] < scene.damping.x_start
+    wm = scene.wavemaker
+    settled = linear_waves.front_settled_time(ns.WAVE_GAUGES[-1] - wm.x, 1.0, 0.6, wm.ramp_periods * 1.0)
+    assert settled + 1.0 <= ns.WAVE_WINDOW[0] and ns.WAVE_GAUGES[-1] < scene.damping.x_start
     assert scene.wavemaker.wave_height == 0.08 and scene.run.duration == ns.WAVE_WINDOW[1]
 
 
 def test_wave_decay_recovers_the_decay_of_a_damped_wave_beside_its_reflection():
     k = 2 * math.pi / linear_waves.wavelength(1.0, 0.6)
-    t = np.arange(0.0, 22.0, 0.02)
+    t = np.arange(0.0, ns.WAVE_WINDOW[1], 0.02)
     x = np.array(ns.WAVE_GAUGES)
     delta = 0.012  # 1/m: 1.2 %/m
     eta = (0.02 * np.exp(-delta * x)[:, None] * np.cos(k * x[:, None] - 2 * math.pi * t[None])
@@ -105,19 +105,19 @@ def test_report_writes_the_table_the_markdown_and_the_figure(tmp_path):
 def test_the_decay_tests_gauges_stand_before_the_damping_zone_and_see_steady_waves():
     """sphtank.benchmarks.wave_decay: the 23 gauges lie between the paddle's evanescent field
     (its first mode, exp(-pi x / d), down to 2 % at the first gauge) and the damping zone,
-    and the wave front
-    (at the group speed, after the 2-period ramp) has passed the last gauge a period
-    before the window opens (measured at dx = 0.02: the first harmonic there within 3 % of
-    its steady value from 12 s on)."""
+    and the ramped front has settled at the last gauge (within 0.5 % of the steady height,
+    linear theory, method.md 8.20) a period before the window opens.  (The window of
+    12-17 s this replaces took the front's rise at the far gauges for decay: 1.32 %/m at
+    dx = 0.02 on the default numerics, 0.91 over 18-23 s of the same run.)"""
     from sphtank.benchmarks import wave_decay as wd
 
     sc = wd.scene(0.02, {"alpha": 0.001, "density_diffusion": 0.1})
     assert sc.numerics.alpha == 0.001 and sc.numerics.density_diffusion == 0.1
     xs = [g.x for g in sc.gauges]
     assert math.exp(-math.pi * (min(xs) - sc.wavemaker.x) / sc.water.depth) < 0.02 and max(xs) < sc.damping.x_start
-    cg = linear_waves.group_speed(wd.PERIOD, wd.DEPTH)
-    arrival = sc.wavemaker.ramp_periods * wd.PERIOD + (max(xs) - sc.wavemaker.x) / cg
-    assert arrival + wd.PERIOD <= wd.WINDOW[0] and sc.run.duration == wd.WINDOW[1]
+    settled = linear_waves.front_settled_time(max(xs) - sc.wavemaker.x, wd.PERIOD, wd.DEPTH,
+                                              sc.wavemaker.ramp_periods * wd.PERIOD)
+    assert settled + wd.PERIOD <= wd.WINDOW[0] and sc.run.duration == wd.WINDOW[1]
     assert wd.main([]) == 2  # the usage, not a run
 
 

@@ -20,8 +20,9 @@ Tests (METRICS), each a raw-signal measure:
 - ``waves_H04``, ``waves_H08``: the empty tank (T = 1 s, d = 0.6 m, H = 0.04 and 0.08 m,
   Biesel's stroke, 14 m long, damping from 11.2 m), 32 gauges every 0.3 m from 1.0 m
   (six wavelengths); the amplitude decay of the incident first harmonic, %/m, fitted with
-  its reflection (analysis.reflection.decaying_separation) over 17-22 s, when the whole
-  span is steady;
+  its reflection (analysis.reflection.decaying_separation) over 23-28 s, a period and more
+  after the ramped front has settled at the last gauge (21.5 s by linear theory,
+  method.md 8.20);
 - ``still_water``: 20 s in a 2 m tank 0.6 m deep: the largest fluid speed over the last 5 s
   over sqrt(g d), and the largest |p / (rho0 g (d - y)) - 1| at 0.1 and 0.3 m above the bed
   over the last second;
@@ -77,7 +78,7 @@ NUMERICS_SETS = {
 METRICS = ("waves_H04", "waves_H08", "still_water", "floating", "case1", "case2")
 T_WAVE, DEPTH, PADDLE_X = 1.0, 0.6, 0.2
 WAVE_GAUGES = tuple(round(1.0 + 0.3 * k, 3) for k in range(32))  # 1.0 .. 10.3 m: six wavelengths
-WAVE_WINDOW = (17.0, 22.0)  # s: the front passed the last gauge two periods before
+WAVE_WINDOW = (23.0, 28.0)  # s: the front settled at the last gauge (method.md 8.20) a period and more before
 CASE1_PROBES = ("P2", "P3", "P4", "P5", "P6", "P7", "P8")
 
 

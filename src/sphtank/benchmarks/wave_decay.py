@@ -5,9 +5,11 @@ table of docs/performance.md:
 
 config/cases/wave_tank.yaml (piston at 0.2 m, d = 0.6 m, T = 1 s) with H = 0.046 m,
 lengthened to 11 m with its damping zone over 8.2-11 m, 23 gauges every 0.3 m from 1.0 to
-7.6 m, 17 s; the numerics given as JSON override the case's.  It prints one JSON row: the
-incident first harmonic's decay fitted with its reflection over 12-17 s (the front passes
-the last gauge a period before; analysis.reflection.decaying_separation), the log-linear
+7.6 m, 23 s; the numerics given as JSON override the case's.  It prints one JSON row: the
+incident first harmonic's decay fitted with its reflection over 18-23 s
+(analysis.reflection.decaying_separation: the window opens a period and more after the
+ramped front has settled at the last gauge, 16.25 s by linear theory, method.md 8.20;
+an earlier window takes the front's rise for decay), the log-linear
 slope of the gauges' first-harmonic amplitudes, K_R, the amplitudes, the steps and the
 wall time.  The benchmark's `waves_H04` / `waves_H08` tests (numerics_sets) measure the
 same over six wavelengths in a 14 m tank.
@@ -27,7 +29,7 @@ from sphtank.analysis.reflection import decaying_separation, first_harmonic_ampl
 
 HEIGHT, PERIOD, DEPTH = 0.046, 1.0, 0.6  # m, s, m
 GAUGES = tuple(round(1.0 + 0.3 * k, 3) for k in range(23))  # 1.0 .. 7.6 m
-WINDOW = (12.0, 17.0)  # s
+WINDOW = (18.0, 23.0)  # s: the front settled at the last gauge (8.20) a period and more before
 
 
 def scene(dx: float, numerics: dict, cases: Path = Path("config/cases")):
