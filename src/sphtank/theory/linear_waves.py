@@ -431,6 +431,8 @@ def ramped_front(x, t, period, depth, ramp_time, ramp_shape="smoothstep", paddle
         raise ValueError(f"paddle must be 'piston' or 'flap' (got {paddle!r})")
     t = np.asarray(t, dtype=float)
     x = float(x)
+    if not x >= 0.0:
+        raise ValueError(f"x, the distance from the paddle, must be >= 0 m (got {x!r})")
     omega0 = 2.0 * np.pi / float(_positive("period", period))
     depth = float(_positive("depth", depth))
     dt = float(period) / 32.0
