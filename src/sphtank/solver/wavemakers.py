@@ -19,39 +19,6 @@ from sphtank.scenes.motion_file import read_motion_file
 from sphtank.theory import linear_waves
 
 
-def smoothstep(t, ramp_time):
-    """Ramp f = 3 tau^2 - 2 tau^3, tau = t / T_r (f = 1 for t >= T_r), and df/dt   (8.6)."""
-    if ramp_time <= 0.0 or t >= ramp_time:
-        return 1.0, 0.0
-    if t <= 0.0:
-        return 0.0, 0.0
-    tau = t / ramp_time
-    return tau * tau * (3.0 - 2.0 * tau), 6.0 * tau * (1.0 - tau) / ramp_time
-
-
-def linear_ramp(t, ramp_time):
-    """Ramp f = t / T_r (f = 1 for t >= T_r), and df/dt   (8.6): a laboratory's linear ramp."""
-    if ramp_time <= 0.0 or t >= ramp_time:
-        return 1.0, 0.0
-    if t <= 0.0:
-        return 0.0, 0.0
-    return t / ramp_time, 1.0 / ramp_time
-
-
-RAMPS = {"smoothstep": smoothstep, "linear": linear_ramp}
-
-
-def envelope(t, ramp_time, stop_time, shape="smoothstep"):
-    """Ramp up over ramp_time (8.6) and, for a finite train, down over ramp_time after
-    stop_time; shape: a key of RAMPS."""
-    ramp = RAMPS[shape]
-    f, df = ramp(t, ramp_time)
-    if t > stop_time:
-        g, dg = ramp(t - stop_time, ramp_time)
-        f, df = f * (1.0 - g), df * (1.0 - g) - f * dg
-    return f, df
-
-
 @dataclass(frozen=True)
 class Piston:
     """X(t) = f(t) [ (S0/2) sin(w t + delta) + a2 sin(2 w t + 2 delta) ]   (8.3-8.4, 8.6)."""
@@ -62,7 +29,7 @@ class Piston:
     phase: float  # delta, rad
     ramp_time: float  # s
     stop_time: float = math.inf  # s: ramped down over ramp_time from here (a finite wave train)
-    ramp_shape: str = "smoothstep"  # a key of RAMPS
+    ramp_shape: str = "smoothstep"  # a key of linear_waves.RAMPS
 
     @classmethod
     def for_wave(cls, wave_height, wave_period, depth, g, ramp_periods=2.0, second_order=True,
@@ -80,7 +47,7 @@ class Piston:
 
     def motion(self, t):
         """Displacement X (m) and velocity U (m/s) of the paddle at time t (s)."""
-        f, df = envelope(t, self.ramp_time, self.stop_time, self.ramp_shape)
+        f, df = linear_waves.paddle_envelope(t, self.ramp_time, self.stop_time, self.ramp_shape)
         arg = self.omega * t + self.phase
         x0 = 0.5 * self.stroke * math.sin(arg) + self.a2 * math.sin(2.0 * arg)
         u0 = 0.5 * self.stroke * self.omega * math.cos(arg) + 2.0 * self.omega * self.a2 * math.cos(2.0 * arg)
@@ -101,7 +68,7 @@ class Flap:
     phase: float
     ramp_time: float
     stroke_height: float | None = None  # z, m above the hinge (None: the still water level)
-    ramp_shape: str = "smoothstep"  # a key of RAMPS
+    ramp_shape: str = "smoothstep"  # a key of linear_waves.RAMPS
     stop_time: float = math.inf  # s: ramped down over ramp_time from here (a finite wave train)
 
     @classmethod
@@ -130,7 +97,7 @@ class Flap:
 
     def motion(self, t):
         """Angle theta (rad) and angular velocity (rad/s) at time t (s)."""
-        f, df = envelope(t, self.ramp_time, self.stop_time, self.ramp_shape)
+        f, df = linear_waves.paddle_envelope(t, self.ramp_time, self.stop_time, self.ramp_shape)
         arg = self.omega * t + self.phase
         a = self.amplitude
         return f * a * math.sin(arg), f * a * self.omega * math.cos(arg) + df * a * math.sin(arg)
@@ -375,8 +342,8 @@ class AbsorbingPiston:
         late (the near field follows the paddle at once)."""
         w, ramp, stop = self.piston.omega, self.piston.ramp_time, self.piston.stop_time
         z = complex(math.cos(w * t + self.piston.phase), math.sin(w * t + self.piston.phase))
-        f, df = envelope(t, ramp, stop, self.piston.ramp_shape)
-        fd, dfd = envelope(t - self.group_delay, ramp, stop, self.piston.ramp_shape)
+        f, df = linear_waves.paddle_envelope(t, ramp, stop, self.piston.ramp_shape)
+        fd, dfd = linear_waves.paddle_envelope(t - self.group_delay, ramp, stop, self.piston.ramp_shape)
         first = (self._target_wave * complex(fd, -dfd / w) + self._target_near * complex(f, -df / w)) * z
         return first.real + fd * fd * (self._target2 * z * z).real
 

@@ -6,7 +6,9 @@ trough), S0 the paddle stroke (peak-to-peak displacement).  Equation numbers ref
 to docs/method.md, section 8, unless stated otherwise.
 
 All functions accept numpy arrays and broadcast their arguments; they return a
-Python float when every argument is a scalar.
+Python float when every argument is a scalar.  The paddle's ramp and envelope
+(`smoothstep`, `linear_ramp`, `paddle_envelope`, 8.6) take one time, as the wavemakers
+call them once a step.
 """
 
 from __future__ import annotations
@@ -403,14 +405,38 @@ def mean_drift_force(a, period, depth, K_R, K_T, rho=1000.0, g=G):
     return _out(0.5 * rho * g * np.asarray(a, dtype=float) ** 2 * coefficient)
 
 
-def _ramp_shape(t, ramp_time, shape):
-    """The paddle's ramp f(t) of (8.6), vectorised: smoothstep or linear, 1 after ramp_time."""
-    tau = np.clip(np.asarray(t, dtype=float) / ramp_time, 0.0, 1.0) if ramp_time > 0 else np.ones_like(t)
-    if shape == "smoothstep":
-        return tau * tau * (3.0 - 2.0 * tau)
-    if shape == "linear":
-        return tau
-    raise ValueError(f"ramp_shape must be 'smoothstep' or 'linear' (got {shape!r})")
+def smoothstep(t, ramp_time):
+    """Ramp f = 3 tau^2 - 2 tau^3, tau = t / T_r (f = 1 for t >= T_r), and df/dt   (8.6)."""
+    if ramp_time <= 0.0 or t >= ramp_time:
+        return 1.0, 0.0
+    if t <= 0.0:
+        return 0.0, 0.0
+    tau = t / ramp_time
+    return tau * tau * (3.0 - 2.0 * tau), 6.0 * tau * (1.0 - tau) / ramp_time
+
+
+def linear_ramp(t, ramp_time):
+    """Ramp f = t / T_r (f = 1 for t >= T_r), and df/dt   (8.6): a laboratory's linear ramp."""
+    if ramp_time <= 0.0 or t >= ramp_time:
+        return 1.0, 0.0
+    if t <= 0.0:
+        return 0.0, 0.0
+    return t / ramp_time, 1.0 / ramp_time
+
+
+RAMPS = {"smoothstep": smoothstep, "linear": linear_ramp}
+
+
+def paddle_envelope(t, ramp_time, stop_time, shape="smoothstep"):
+    """The paddle's envelope f(t) and df/dt at a time t (s): up over ramp_time (8.6) and,
+    for a finite train, down over ramp_time after stop_time; shape: a key of RAMPS.  The
+    wavemakers' motion (solver/wavemakers.py) and `ramped_front` both take it from here."""
+    ramp = RAMPS[shape]
+    f, df = ramp(t, ramp_time)
+    if t > stop_time:
+        g, dg = ramp(t - stop_time, ramp_time)
+        f, df = f * (1.0 - g), df * (1.0 - g) - f * dg
+    return f, df
 
 
 def ramped_front(x, t, period, depth, ramp_time, ramp_shape="smoothstep", paddle="piston",
@@ -429,6 +455,8 @@ def ramped_front(x, t, period, depth, ramp_time, ramp_shape="smoothstep", paddle
     """
     if paddle not in ("piston", "flap"):
         raise ValueError(f"paddle must be 'piston' or 'flap' (got {paddle!r})")
+    if ramp_shape not in RAMPS:
+        raise ValueError(f"ramp_shape must be one of {sorted(RAMPS)} (got {ramp_shape!r})")
     t = np.asarray(t, dtype=float)
     x = float(x)
     if not x >= 0.0:
@@ -439,8 +467,8 @@ def ramped_front(x, t, period, depth, ramp_time, ramp_shape="smoothstep", paddle
     n = 1 << int(np.ceil(np.log2(4.0 * (float(t.max(initial=0.0)) + ramp_time + 20.0 * period) / dt)))
     s = np.arange(n) * dt
     stop = 0.5 * n * dt
-    motion = (_ramp_shape(s, ramp_time, ramp_shape) * _ramp_shape(stop + ramp_time - s, ramp_time, ramp_shape)
-              * np.sin(omega0 * s))
+    envelope = np.array([paddle_envelope(float(u), ramp_time, stop, ramp_shape)[0] for u in s])
+    motion = envelope * np.sin(omega0 * s)
     spectrum = np.fft.rfft(motion)
     omega = 2.0 * np.pi * np.fft.rfftfreq(n, dt)
     live = omega > 1e-3 * omega0
@@ -472,7 +500,7 @@ def front_settled_time(x, period, depth, ramp_time, tolerance=0.005, ramp_shape=
     eta = np.asarray(ramped_front(x, t, period, depth, ramp_time, ramp_shape, paddle, hinge_ratio, g))
     phase = np.exp(-2j * np.pi * np.arange(per) / per)
     starts = np.arange(0, len(t) - per, per // 4)
-    amplitude = np.array([2.0 * abs(np.dot(eta[i:i + per], phase)) / per for i in starts])
+    amplitude = 2.0 * np.abs(np.lib.stride_tricks.sliding_window_view(eta, per)[starts] @ phase) / per
     off = np.nonzero(np.abs(amplitude - 1.0) > tolerance)[0]
     return 0.0 if len(off) == 0 else float(t[starts[off[-1]] + per // 4])
 
