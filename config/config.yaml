@@ -38,7 +38,9 @@ numerics_sets:
   # probe noise twice as large and let the dam break through the bed at 0.9 s); a moored
   # body's lines in substeps (method.md 7.11), so that the CFL number alone sets the step
   # (case 2 at dx = 0.02: 53,887 steps instead of 76,000, the tension's harmonic share 0.948
-  # and 0.978 instead of 0.954 and 0.980)
+  # and 0.978 instead of 0.954 and 0.980); and the corrected DBC on free bodies' particles too,
+# as the paper applies it to the floating body (their own continuity density lifted and
+# heeled the laboratory section in waves: docs/validation.md, case 3)
   default:
     density_diffusion: 0.1
     density_diffusion_form: fourtakas
@@ -47,6 +49,7 @@ numerics_sets:
     integrator: symplectic
     body_particles: outline
     spring_substeps: true
+    boundary_correction: {form: mean_hydrostatic, free_bodies: true}
   paper: {}               # the case files' numerics: the paper's (method.md Decisions)
   # (the smoke profile's 1.2 s hold no steady waves: its fixed-box table and figure test
   #  the plumbing only, with the window below clipped to the last period of the run)

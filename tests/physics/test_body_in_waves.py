@@ -18,7 +18,14 @@ from conftest import CASES
 DEPTH, X_BODY, K_SPRING = 0.6, 3.0, 20.0  # m, m, N/m per line
 
 
-def _box_in_waves(tmp, period, dx):
+def _default_numerics():
+    import yaml
+    from conftest import ROOT
+
+    return yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["numerics_sets"]["default"]
+
+
+def _box_in_waves(tmp, period, dx, numerics=None):
     L = float(linear_waves.wavelength(period, DEPTH))
     cg = float(linear_waves.group_speed(period, DEPTH))
     steady = 2 * period + (X_BODY - 0.2) / cg + 2 * period  # ramp, travel, two more periods
@@ -26,7 +33,7 @@ def _box_in_waves(tmp, period, dx):
     zone = round(X_BODY + 0.6, 2)
     length = round(0.2 + math.ceil((zone + 0.75 * L - 0.2) / dx) * dx, 3)  # a 0.75 L damping zone, whole dx of water
     scene = scenes.load(CASES / "wave_tank.yaml", {
-        "tank": {"length": length}, "numerics": {"dx": dx, "density_diffusion": 0.1},
+        "tank": {"length": length}, "numerics": {"density_diffusion": 0.1, **(numerics or {}), "dx": dx},
         "wavemaker": {"wave_height": round(0.02 * L, 4), "wave_period": period},
         "damping": {"x_start": zone, "length": round(length - zone, 3)},
         "run": {"duration": duration}, "output": {"every": 0.02, "snapshot_times": []},
@@ -51,13 +58,16 @@ def _box_in_waves(tmp, period, dx):
                                 -draft + 0.5 * (y1 - y0), stiffness=np.diag([2 * K_SPRING, 0.0, 0.0]))
     sph = {m: harmonic(t, run[m].sel(body="box").values, period, window=window).amplitude[0] / a
            for m in ("sway", "heave", "roll")}
+    steady = (t >= window[0]) & (t <= window[1])
+    sph["mean_heave"] = float(run.heave.sel(body="box").values[steady].mean())  # m, from the set draft
     return sph, theory
 
 
-# the issue asks for two periods; 2.0 s (a 6.9 m tank, 15.6 s simulated, about 2 min) runs
-# with --slow only, to keep the CI suite under 15 minutes; T = 1.8 s runs at dx = 0.025 for
-# the same reason (the same AMD host back to back: 71 s against 124 s at 0.02)
-@pytest.mark.parametrize("period,dx", [(1.8, 0.025), pytest.param(2.0, 0.02, marks=pytest.mark.slow)])
+# on the case files' numerics (the paper's): both periods run with --slow only, to keep the
+# CI suite under 15 minutes (2.0 s: a 6.9 m tank, 15.6 s simulated, about 2 min; 1.8 s at
+# dx = 0.025, 71 s); CI runs T = 1.8 s on the default numerics below
+@pytest.mark.parametrize("period,dx", [pytest.param(1.8, 0.025, marks=pytest.mark.slow),
+                                       pytest.param(2.0, 0.02, marks=pytest.mark.slow)])
 def test_heave_and_roll_raos_are_linear_theorys(tmp_path, period, dx):
     # measured (three steady periods, damping zone 0.75 L to the end wall): T = 1.8 s at
     # dx = 0.025: heave 0.976, roll 0.912, sway 0.958 of theory (with the zone 5 mm short
@@ -72,3 +82,21 @@ def test_heave_and_roll_raos_are_linear_theorys(tmp_path, period, dx):
           f"(theory {abs(theory.roll):.3f}), sway {sph['sway']:.3f} (theory {abs(theory.sway):.3f})")
     assert sph["heave"] == pytest.approx(abs(theory.heave), rel=0.15)
     assert sph["roll"] == pytest.approx(abs(theory.roll), rel=0.15)
+
+
+def test_a_free_box_on_the_default_numerics_follows_theory_at_its_draft(tmp_path):
+    """The same box at T = 1.8 s on the workflow's default numerics (config numerics_sets):
+    its particles take the corrected DBC's density (method.md 5.7) like the walls, so the box
+    rides the waves at its set draft.  Measured at dx = 0.025: heave 1.016, roll 0.926, sway
+    0.943 of theory, the mean heave over the window +2.8 mm (0.11 dx) above the set draft; with
+    the particles on their own continuity density (free_bodies: false) heave 1.006, roll 0.861,
+    and the box 15.7 mm (0.63 dx) high, lifted within its first second in still water."""
+    numerics = _default_numerics()
+    assert numerics["boundary_correction"]["free_bodies"] is True
+    dx = 0.025
+    sph, theory = _box_in_waves(tmp_path, 1.8, dx, numerics)
+    print(f"heave {sph['heave'] / abs(theory.heave):.3f}, roll {sph['roll'] / abs(theory.roll):.3f}, "
+          f"sway {sph['sway'] / abs(theory.sway):.3f} of theory; mean heave {1e3 * sph['mean_heave']:.2f} mm")
+    assert sph["heave"] == pytest.approx(abs(theory.heave), rel=0.15)
+    assert sph["roll"] == pytest.approx(abs(theory.roll), rel=0.15)
+    assert abs(sph["mean_heave"]) < 0.25 * dx

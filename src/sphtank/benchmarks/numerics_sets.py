@@ -73,7 +73,8 @@ NUMERICS_SETS = {
     "combined": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_SHIFT, **_MDBC},
     # the workflow's default (config/config.yaml numerics_sets.default; a test keeps them equal)
     "default": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE, "integrator": "symplectic",
-                "body_particles": "outline", "spring_substeps": True},
+                "body_particles": "outline", "spring_substeps": True,
+                "boundary_correction": {"form": "mean_hydrostatic", "free_bodies": True}},
 }
 METRICS = ("waves_H04", "waves_H08", "still_water", "floating", "case1", "case2")
 T_WAVE, DEPTH, PADDLE_X = 1.0, 0.6, 0.2

@@ -101,9 +101,11 @@ properties:
             type: boolean
             default: false
             description: >-
-              apply the correction to the particles of free bodies too (ASSUMPTION, measured: with
-              it a free box's heave on the compressible water gains energy at alpha = 0.01; without,
-              they keep their continuity density and the floor rho0)
+              apply the correction to the particles of free bodies too, as the paper does for its
+              floating body (ASSUMPTION; true in the workflow's default numerics: without it they
+              keep their continuity density and the floor rho0, and a body in waves drifts up and
+              heels; with the paper's kernel and alpha = 0.01 the correction made a free box's
+              heave gain energy, so a scene without the key keeps false)
       body_particles:
         enum: [lattice, outline]
         default: lattice
