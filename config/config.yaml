@@ -39,8 +39,8 @@ numerics_sets:
   # body's lines in substeps (method.md 7.11), so that the CFL number alone sets the step
   # (case 2 at dx = 0.02: 53,887 steps instead of 76,000, the tension's harmonic share 0.948
   # and 0.978 instead of 0.954 and 0.980); and the corrected DBC on free bodies' particles too,
-# as the paper applies it to the floating body (their own continuity density lifted and
-# heeled the laboratory section in waves: docs/validation.md, case 3)
+  # as the paper applies it to the floating body (their own continuity density lifted and
+  # heeled the laboratory section in waves: docs/validation.md, case 3)
   default:
     density_diffusion: 0.1
     density_diffusion_form: fourtakas

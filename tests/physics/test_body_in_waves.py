@@ -58,8 +58,8 @@ def _box_in_waves(tmp, period, dx, numerics=None):
                                 -draft + 0.5 * (y1 - y0), stiffness=np.diag([2 * K_SPRING, 0.0, 0.0]))
     sph = {m: harmonic(t, run[m].sel(body="box").values, period, window=window).amplitude[0] / a
            for m in ("sway", "heave", "roll")}
-    steady = (t >= window[0]) & (t <= window[1])
-    sph["mean_heave"] = float(run.heave.sel(body="box").values[steady].mean())  # m, from the set draft
+    inside = (t >= window[0]) & (t <= window[1])
+    sph["mean_heave"] = float(run.heave.sel(body="box").values[inside].mean())  # m, from the set draft
     return sph, theory
 
 
