@@ -9,6 +9,13 @@ CASES = ROOT / "config" / "cases"
 REFERENCE = ROOT / "config" / "reference"
 
 
+def default_numerics():
+    """The workflow's default numerics set (config/config.yaml numerics_sets.default)."""
+    import yaml
+
+    return yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["numerics_sets"]["default"]
+
+
 def csv_blocks(path):
     """The tables of a CSV file written by sphtank.reproduction: blocks separated by blank lines,
     '#' lines dropped."""

@@ -13,16 +13,9 @@ from sphtank.analysis.reflection import goda_suzuki
 from sphtank.scenes.lattice import represented_bounds
 from sphtank.theory import linear_waves, radiation
 
-from conftest import CASES
+from conftest import CASES, default_numerics
 
 DEPTH, X_BODY, K_SPRING = 0.6, 3.0, 20.0  # m, m, N/m per line
-
-
-def _default_numerics():
-    import yaml
-    from conftest import ROOT
-
-    return yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["numerics_sets"]["default"]
 
 
 def _box_in_waves(tmp, period, dx, numerics=None):
@@ -91,7 +84,7 @@ def test_a_free_box_on_the_default_numerics_follows_theory_at_its_draft(tmp_path
     0.943 of theory, the mean heave over the window +2.8 mm (0.11 dx) above the set draft; with
     the particles on their own continuity density (free_bodies: false) heave 1.006, roll 0.861,
     and the box 15.7 mm (0.63 dx) high, lifted within its first second in still water."""
-    numerics = _default_numerics()
+    numerics = default_numerics()
     assert numerics["boundary_correction"]["free_bodies"] is True
     dx = 0.025
     sph, theory = _box_in_waves(tmp_path, 1.8, dx, numerics)

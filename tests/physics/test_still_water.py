@@ -196,10 +196,9 @@ def test_the_default_numerics_keep_a_column_hydrostatic_without_pumping_it(tmp_p
     own at the bed) the column was pumped up: potential energy +17 J/m (of 3545) and the
     pressure about +1.1 % at 0.1 m and +1.8 % at 0.3 m after 10 s, growing; with the step at
     each particle's density (method.md 3.7) +0.2 J/m, about -0.5 % and +0.7 %."""
-    import yaml
-    from conftest import ROOT
+    from conftest import default_numerics
 
-    default = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["numerics_sets"]["default"]
+    default = default_numerics()
     assert default["density_diffusion_form"] == "fourtakas" and default["h_over_dx"] == 2.5
     _, run, _ = _run_still_water(tmp_path, {**default, "dx": 0.04}, 10.0, [10.0], length=2.0)
     t = run.time.values
