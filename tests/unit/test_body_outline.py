@@ -1,6 +1,6 @@
 """Bodies laid out along their outline (numerics.body_particles = outline, docs/method.md 4):
 any width, draft and position represented as given at any dx, each layer (k + 1/2) dx inside
-the outline, the spacing along it within 10 % of dx, the fluid cleared to dx/2 outside it;
+the outline, the spacing along it within 10 % of dx, the fluid lattice fitted dx/2 outside it;
 the lattice layout snaps the same box to the lattice's faces (the paper's layout)."""
 import numpy as np
 import pytest
@@ -91,3 +91,45 @@ def test_outline_layers_round_a_bilge_with_the_spacing_of_the_sides(dx):
 def test_a_corner_radius_over_half_the_shorter_side_is_refused(load_case):
     with pytest.raises(scenes.SceneError, match=r"corner_radius = 0.2: must be at most half the shorter side"):
         scenes.replace(load_case("fixed_box"), bodies=[{**SECTION, "center": [2.5, 0.6], "corner_radius": 0.2}])
+
+
+def _gaps(scene, dx):
+    """Gaps (in dx) from the box's bottom, left, right and top faces to the nearest fluid
+    row or column facing them, the fluid's smallest spacing near the box (in dx), and its
+    volume over the water's less the box's."""
+    f = dict(blocks(scene))["fluid"]
+    v = scene.bodies[0].outline()
+    x0, x1, y0, y1 = v[:, 0].min(), v[:, 0].max(), v[:, 1].min(), v[:, 1].max()
+    across = (f["x"] > x0) & (f["x"] < x1)
+    beside = (f["y"] > y0) & (f["y"] < min(y1, scene.water.depth - dx))
+    gaps = [(y0 - f["y"][across & (f["y"] < y0)].max()) / dx,
+            (x0 - f["x"][beside & (f["x"] < x0)].max()) / dx,
+            (f["x"][beside & (f["x"] > x1)].min() - x1) / dx]
+    if y1 < scene.water.depth:
+        gaps.append((f["y"][across & (f["y"] > y1)].min() - y1) / dx)
+    near = geometry.distance(v, f["x"], f["y"]) < 12 * dx
+    p = np.column_stack([f["x"][near], f["y"][near]])
+    spacing = np.sort(np.linalg.norm(p[:, None] - p[None], axis=2), axis=1)[:, 1].min() / dx
+    w = scene.water
+    volume = (f["mass"] / f["rho"]).sum() / ((w.x_max - w.x_min) * w.depth - geometry.submerged(v, w.depth)[0])
+    return np.array(gaps), spacing, volume
+
+
+@pytest.mark.parametrize("dx", [0.04, 0.02, 0.01])
+@pytest.mark.parametrize("center, height", [((2.515, 0.6), 0.15), ((2.5137, 0.5313), 0.153), ((2.507, 0.43), 0.13)])
+def test_the_fluid_lattice_is_fitted_to_the_outline(load_case, dx, center, height):
+    """The fluid meets each face of a box dx/2 off it whatever its place and size: the first
+    row or column of the lattice cleared to dx/2 would lie up to 3 dx/2 off (1.3 dx under
+    the RAO test's box at dx = 0.025), a gap the box falls into.  The fitted lattice keeps
+    every spacing within 1/16 of dx, or 1/(2 n) where n rows are fitted under or over the
+    box (method.md 4.1-4.3), and the water's volume to 0.01 %
+    (the mass the fit gives each particle), on a box floating, sunk to its top and
+    submerged (the last two with fluid over it)."""
+    scene = scenes.replace(_box_scene(load_case, dx, "outline"), probes=[],
+                           bodies=[{"name": "box", "center": list(center), "width": 0.613, "height": height}])
+    gaps, spacing, volume = _gaps(scene, dx)
+    np.testing.assert_allclose(gaps, 0.5, atol=1e-6)
+    y0, y1 = center[1] - height / 2, center[1] + height / 2
+    rows = [round((y0 - dx) / dx)] + ([round((scene.water.depth - dx - y1) / dx)] if y1 < 0.6 else [])
+    assert spacing >= 1.0 - max(1.0 / 16, *(0.5 / n for n in rows)) - 1e-9
+    assert volume == pytest.approx(1.0, abs=1e-4)

@@ -100,11 +100,117 @@ def lattice_mass(scene: Scene, rho):
 
 def fluid_block(scene: Scene):
     """Fluid particles of the filled region, hydrostatic density (method.md 2.6), m from
-    lattice_mass."""
+    lattice_mass times each particle's cell area over dx^2 (1 on the plain lattice; with
+    body_particles = outline the lattice is fitted to the bodies, fit_to_bodies)."""
     w, f, n = scene.water, scene.fluid, scene.numerics
     x, y = lattice(w.x_min, w.x_max, 0.0, w.depth, n.dx)
+    cell = np.ones(x.size)
+    if scene.bodies and n.body_particles == "outline":
+        x, y, cell = fit_to_bodies(scene, x, y)
     rho = hydrostatic_density(w.depth - y, f.reference_density, scene.eos_b, f.gamma, f.gravity)
-    return dict(x=x, y=y, rho=rho, mass=lattice_mass(scene, rho))
+    return dict(x=x, y=y, rho=rho, mass=lattice_mass(scene, rho) * cell)
+
+
+FIT_BAND = 8  # lattice spacings over which fit_to_bodies blends its shift of columns back to zero
+
+
+def _fit_map(src, dst, dx):
+    """The piecewise-linear map through knots src -> dst (increasing), identity outside; and
+    the cell length (m) it gives each point p: map(p + dx/2) - map(p - dx/2)."""
+    def f(p):
+        return np.interp(p, src, dst, left=np.nan, right=np.nan)
+
+    def apply(p):
+        q = f(p)
+        return np.where(np.isnan(q), p, q)
+
+    return apply, lambda p: apply(p + 0.5 * dx) - apply(p - 0.5 * dx)
+
+
+def _vertical_extent(v, x):
+    """The lowest and highest crossing of each vertical line x with the polygon v's edges
+    (nan where the line misses it), m, and 1/cos of the slope of the edge crossed there."""
+    lo = np.full(np.shape(x), np.inf)
+    hi = np.full(np.shape(x), -np.inf)
+    sec_lo = np.ones(np.shape(x))
+    sec_hi = np.ones(np.shape(x))
+    for i in range(len(v)):
+        (x1, y1), (x2, y2) = v[i], v[(i + 1) % len(v)]
+        if x1 == x2:
+            continue
+        t = (x - x1) / (x2 - x1)
+        on = (t >= 0.0) & (t <= 1.0)
+        yc = y1 + np.clip(t, 0.0, 1.0) * (y2 - y1)
+        sec = math.hypot(x2 - x1, y2 - y1) / abs(x2 - x1)
+        lower, higher = on & (yc < lo), on & (yc > hi)
+        lo, sec_lo = np.where(lower, yc, lo), np.where(lower, sec, sec_lo)
+        hi, sec_hi = np.where(higher, yc, hi), np.where(higher, sec, sec_hi)
+    miss = ~np.isfinite(lo)
+    return np.where(miss, np.nan, lo), np.where(miss, np.nan, hi), sec_lo, sec_hi
+
+
+# fit_to_bodies fits the rows under (over) an edge no steeper than this (1/cos of its slope, 45 deg)
+FIT_STEEPEST = math.sqrt(2.0)
+
+
+def fit_to_bodies(scene: Scene, x, y):
+    """The fluid lattice (x, y, m) fitted to the bodies' outlines (method.md 4.1-4.3): a lattice
+    cleared to dx/2 off an outline leaves the first row anywhere from dx/2 to 3 dx/2 off it
+    (a gap the body falls into at the start).  The columns are moved so that one lies dx/2
+    beyond each body's leftmost and rightmost point, spaced evenly between those two and
+    blended back to the lattice over FIT_BAND spacings outside (each moves less than dx/2,
+    a spacing changes by at most 1/(2 FIT_BAND)); in each column that passes under (over) a
+    body where its outline slopes by 45 deg or less (FIT_STEEPEST) the rows from the bed's
+    first row (the water's top row) to the row nearest the point dx/2 off the outline below
+    (above) it are spaced evenly, that row on that point.  A body whose
+    blend band would overlap an earlier one's keeps the lattice's columns.  Returns x, y (m)
+    and each particle's cell area over dx^2."""
+    dx, w = scene.numerics.dx, scene.water
+    outlines = sorted((represented_outline(scene, k) for k in range(len(scene.bodies))),
+                      key=lambda v: float(v[:, 0].min()))
+    # columns: knots (lattice column -> where it goes) for each body in turn
+    src, dst = [], []
+    col = lambda p: w.x_min + (np.round((p - w.x_min) / dx - 0.5) + 0.5) * dx  # noqa: E731 (nearest column)
+    for v in outlines:
+        left, right = float(v[:, 0].min()) - 0.5 * dx, float(v[:, 0].max()) + 0.5 * dx
+        cl, cr = col(left), col(right)
+        knots = [cl - FIT_BAND * dx, cl, cr, cr + FIT_BAND * dx]
+        goes = [cl - FIT_BAND * dx, left, right, cr + FIT_BAND * dx]
+        if cr <= cl or (src and knots[0] < src[-1] - 1e-12):
+            continue
+        src += knots
+        dst += goes
+    cell_x = np.ones(x.size)
+    if src:
+        apply, length = _fit_map(np.array(src), np.array(dst), dx)
+        cell_x = length(x) / dx
+        x = apply(x)
+    # rows: in each column under (over) a body, even spacing from the bed's first row (the
+    # top row) to the row dx/2 below (above) the body
+    cell_y = np.ones(x.size)
+    y = np.array(y, dtype=float)
+    top = (round(w.depth / dx) - 0.5) * dx
+    for v in outlines:
+        lo, hi, sec_lo, sec_hi = _vertical_extent(v, x)
+        for is_under in (True, False):
+            edge, sec = (lo, sec_lo) if is_under else (hi, sec_hi)
+            target = edge - 0.5 * dx * sec if is_under else edge + 0.5 * dx * sec
+            end = 0.5 * dx if is_under else top
+            fits = (np.isfinite(edge) & (sec <= FIT_STEEPEST)
+                    & ((target - end >= dx) if is_under else (end - target >= dx)))
+            if not fits.any():
+                continue
+            # the lattice row nearest the target, and the rows between it and the end
+            row = (np.round(target / dx - 0.5) + 0.5) * dx
+            between = fits & ((y >= end - 1e-12) & (y <= row + 1e-12) if is_under
+                              else (y >= row - 1e-12) & (y <= end + 1e-12))
+            scale = (target - end) / (row - end)  # > 0: row and target are on the same side of end
+            y_new = end + (y - end) * scale
+            # the two end rows' cells keep their outer half (to the bed or surface, to the outline)
+            edge_row = between & ((np.abs(y - end) < 1e-9) | (np.abs(y - row) < 1e-9))
+            cell_y = np.where(between, np.where(edge_row, 0.5 * (1.0 + scale), scale), cell_y)
+            y = np.where(between, y_new, y)
+    return x, y, cell_x * cell_y
 
 
 def tank_walls(scene: Scene):

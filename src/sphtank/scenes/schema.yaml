@@ -114,7 +114,8 @@ properties:
           points inside the outline, so a rectangle is represented snapped to the lattice's cell
           faces (its size and place within dx/2 of the given ones; the paper's layout). outline:
           layers (k + 1/2) dx inside the given outline, spaced about dx along it, and the fluid
-          lattice cleared to the outline, so any size, draft and immersion is represented as given
+          lattice fitted to the outline, meeting it dx/2 off (method.md 4.1-4.3), so any size, draft
+          and immersion is represented as given
       shifting:
         type: object
         additionalProperties: false
