@@ -40,8 +40,12 @@ numerics_sets:
   # (case 2 at dx = 0.02: 53,887 steps instead of 76,000, the tension's harmonic share 0.948
   # and 0.978 instead of 0.954 and 0.980); and the corrected DBC on free bodies' particles too,
   # as the paper applies it to the floating body (their own continuity density lifted and
-  # heeled the laboratory section in waves: docs/validation.md, case 3)
+  # heeled the laboratory section in waves: docs/validation.md, case 3); and the CFL number
+  # 0.3 instead of the paper's 0.2, two thirds of the steps (at dx = 0.02: the empty tank's
+  # decay 0.99 %/m instead of 0.91, case 1 and case 2 and the dam break's front as at 0.2;
+  # docs/performance.md, the default set)
   default:
+    cfl: 0.3
     density_diffusion: 0.1
     density_diffusion_form: fourtakas
     h_over_dx: 2.5
@@ -152,9 +156,13 @@ benchmark_numerics:
 # 0.5 % off, which leaves the physics as it is and moves every time step, as the perturbation.
 # What it measures: docs/validation.md, run-to-run spread.
 spread:
-  replicas:
+  replicas:   # the paper's numerics (CFL 0.2)
     cfl0.199: {numerics: {cfl: 0.199}}
     cfl0.201: {numerics: {cfl: 0.201}}
+  set_replicas:   # a numerics set's own, 0.5 % off its CFL number
+    default:
+      cfl0.2985: {numerics: {cfl: 0.2985}}
+      cfl0.3015: {numerics: {cfl: 0.3015}}
   cases:    # per profile, study cases by name (the 700 kg/m3 case is in all three studies)
     paper: &spread_paper  # what the conclusions turn on: lf/L 0.41 and 0.377, 700 and 550 kg/m3, and the
             # fixed body at d1 = 0, where conclusion 2 puts the smallest Ht1 (8 runs, 1.6 h measured)

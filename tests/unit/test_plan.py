@@ -46,7 +46,7 @@ def test_an_unknown_profile_and_a_wrong_spread_case_are_named():
 
 def test_a_replica_has_no_snapshots_and_its_cases_own_run_comes_first():
     p = plan()
-    for replica in p.spread["replicas"]:
+    for replica in p.replicas(p.profile):
         assert p.replica_overrides(replica)["output"]["snapshot_times"] == []
     runs = p.spread_runs("quick")
     assert runs and runs[0][2].endswith(f"cases/{runs[0][0]}/analysis.nc")
@@ -130,3 +130,15 @@ def test_validation_case_3_runs_each_laboratory_run_beside_its_empty_flume():
 def test_an_unknown_laboratory_run_is_named():
     with pytest.raises(ValueError, match=r"config sundsdal2025.runs: '9999_1' is not a run"):
         plan(sundsdal2025={**CONFIG["sundsdal2025"], "runs": ["9999_1"]})
+
+
+def test_a_numerics_set_off_the_papers_cfl_has_replicas_half_a_percent_off_its_own():
+    """The run-to-run spread moves the CFL number by 0.5 % either way: the default set's 0.3
+    to 0.2985 and 0.3015 (config spread.set_replicas), the paper's numerics' 0.2 to 0.199 and
+    0.201 (spread.replicas), each case's spread against its own profile's numerics."""
+    p = plan()
+    for profile in ("quick", "paper", "quick_paper_numerics", "paper_paper_numerics"):
+        cfl = p.set_numerics(profile).get("cfl", 0.2)
+        steps = sorted(r["numerics"]["cfl"] / cfl for r in p.replicas(profile).values())
+        assert steps == pytest.approx([0.995, 1.005], abs=1e-12), profile
+    assert p.replicas_key("quick") == "set_replicas.default" and p.replicas_key("quick_paper_numerics") == "replicas"

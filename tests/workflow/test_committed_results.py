@@ -108,6 +108,13 @@ def test_a_study_cases_analysis_follows_from_its_committed_run(profile, case):
             assert (a == b).all(), f"{case}: {name}"
 
 
+def _replicas(profile: str) -> dict:
+    """The profile's replicas (config spread.replicas, or its numerics set's set_replicas)."""
+    from sphtank.reproduction.plan import Plan
+
+    return Plan({**CONFIG, "profile": profile}, ROOT).replicas(profile)
+
+
 def committed_spread_runs(profile: str) -> dict:
     """{case: {run label: analysis}} of the profile's committed spread (config spread)."""
     from sphtank.reproduction.spread import OWN_RUN
@@ -116,7 +123,7 @@ def committed_spread_runs(profile: str) -> dict:
     runs = {}
     for case in (CONFIG.get("spread", {}).get("cases", {}).get(profile) or []):
         paths = {OWN_RUN: base / "cases" / case / "analysis.nc",
-                 **{r: base / "spread" / case / r / "analysis.nc" for r in CONFIG["spread"]["replicas"]}}
+                 **{r: base / "spread" / case / r / "analysis.nc" for r in _replicas(profile)}}
         if not all(p.is_file() for p in paths.values()):
             pytest.skip(f"no committed spread of {case} in results/{profile}")
         runs[case] = {}
@@ -134,7 +141,7 @@ def test_spread_table_and_conclusions_follow_from_the_committed_analyses(profile
     if not runs:
         pytest.skip(f"config spread lists no case for {profile}")
     out = ROOT / "results" / profile
-    table_spread(runs, CONFIG["spread"]["replicas"], profile, tmp_path / "s.csv", tmp_path / "s.md")
+    table_spread(runs, _replicas(profile), profile, tmp_path / "s.csv", tmp_path / "s.md")
     assert_same_tables(tmp_path / "s.csv", out / "tables" / "run_to_run_spread.csv")
     studies = {}
     for name in ("immersion", "length", "density"):

@@ -18,6 +18,7 @@ ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 sys.path.insert(0, str(ROOT / "src"))
 from sphtank.reproduction import cases as study_cases, redraw  # noqa: E402
+from sphtank.reproduction.plan import Plan  # noqa: E402
 from conftest import assert_figure, csv_blocks  # noqa: E402
 
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
@@ -63,7 +64,7 @@ def test_paper_profile_dag_holds_every_case_table_and_figure():
         assert f"results/paper/figures/{fig}.png" in outputs, fig
     assert "results/paper/conclusions.md" in outputs
     for case in CONFIG["spread"]["cases"]["paper"]:  # the run-to-run spread's reruns
-        for replica in CONFIG["spread"]["replicas"]:
+        for replica in Plan({**CONFIG, "profile": "paper"}, ROOT).replicas("paper"):
             assert f"results/paper/spread/{case}/{replica}/analysis.nc" in outputs, (case, replica)
     # a case two studies share runs once
     runs = [o for r, o in jobs if r in ("run_case", "run_case_fields") and o.endswith("run.nc")]
@@ -201,14 +202,15 @@ def test_a_bad_config_value_is_named_by_its_key(tmp_path):
 
 @pytest.mark.parametrize("key, value, message", [
     ("cases", ["study_lf9.99_T1.0"], "config spread.cases.quick = ['study_lf9.99_T1.0']: not cases of the study"),
-    ("replicas", {"cfl_bad": {"numerics": {"cfl": -0.2}}}, "config spread.replicas.cfl_bad: invalid scene"),
+    ("set_replicas", {"cfl_bad": {"numerics": {"cfl": -0.2}}}, "config spread.set_replicas.default.cfl_bad: invalid scene"),
 ])
 def test_a_bad_spread_case_or_replica_stops_the_dag_named_by_its_key(tmp_path, key, value, message):
+    """(The quick profile runs the default set, whose replicas are its own: set_replicas.)"""
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     if key == "cases":
         cfg["spread"]["cases"]["quick"] = value
     else:
-        cfg["spread"]["replicas"] = value
+        cfg["spread"]["set_replicas"]["default"] = value
     edited = tmp_path / "edited.yaml"
     edited.write_text(yaml.safe_dump(cfg, sort_keys=False))
     r = snakemake("-n", "--configfile", str(edited), "--config", "profile=quick")

@@ -84,8 +84,8 @@ def spread_cases(profile):
     return PLAN.spread_cases(profile)
 
 
-def replica_overrides(replica):
-    return PLAN.replica_overrides(replica)
+def replica_overrides(replica, profile):
+    return PLAN.replica_overrides(replica, profile)
 
 
 def spread_runs(profile):

@@ -74,7 +74,7 @@ rule write_replica:
     output:
         "results/{profile}/spread/{case}/{replica}/case.yaml",
     params:
-        overrides=lambda w: replica_overrides(w.replica),
+        overrides=lambda w: replica_overrides(w.replica, w.profile),
     wildcard_constraints:
         case="[^/]+",
         replica="[^/]+",
@@ -129,7 +129,7 @@ rule table_run_to_run_spread:
         md="results/{profile}/tables/run_to_run_spread.md",
     params:
         runs=lambda w: spread_runs(w.profile),
-        replicas=SPREAD["replicas"],
+        replicas=lambda w: PLAN.replicas(w.profile),
     log:
         "results/{profile}/logs/table_run_to_run_spread.log",
     script:

@@ -131,6 +131,14 @@ properties:
         description: "replica label -> scene overrides (nested keys as in a scene file): a numerical change that leaves the physics as it is"
         propertyNames: {pattern: "^[A-Za-z0-9_.-]+$"}
         additionalProperties: {type: object}
+      set_replicas:
+        type: object
+        description: "numerics set -> its own replicas (label -> scene overrides), in place of replicas for the profiles that run that set (a set whose CFL number is not the paper's 0.2)"
+        additionalProperties:
+          type: object
+          minProperties: 1
+          propertyNames: {pattern: "^[A-Za-z0-9_.-]+$"}
+          additionalProperties: {type: object}
       cases:
         type: object
         description: "profile -> study case names to rerun (none: no spread for that profile)"

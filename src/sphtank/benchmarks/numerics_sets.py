@@ -72,7 +72,7 @@ NUMERICS_SETS = {
     "fourtakas_wide": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE},
     "combined": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_SHIFT, **_MDBC},
     # the workflow's default (config/config.yaml numerics_sets.default; a test keeps them equal)
-    "default": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE, "integrator": "symplectic",
+    "default": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE, "integrator": "symplectic", "cfl": 0.3,
                 "body_particles": "outline", "spring_substeps": True,
                 "boundary_correction": {"form": "mean_hydrostatic", "free_bodies": True}},
 }

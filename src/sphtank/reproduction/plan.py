@@ -249,15 +249,30 @@ class Plan:
         if unknown:
             raise ValueError(f"config spread.cases.{profile} = {unknown}: not cases of the study; valid: "
                              + ", ".join(self.study_cases))
-        return cases if self.spread.get("replicas") else []
+        return cases if self.replicas(profile) else []
 
-    def replica_overrides(self, replica: str) -> dict:
+    def replicas_key(self, profile: str) -> str:
+        """Where the profile's replicas are in config: spread.set_replicas.<its numerics set>
+        where that is given (a set whose CFL number is not the paper's), else spread.replicas."""
+        name = self.numerics_set(profile)
+        return f"set_replicas.{name}" if name in (self.spread.get("set_replicas") or {}) else "replicas"
+
+    def replicas(self, profile: str) -> dict:
+        """The profile's replicas: label -> scene overrides (replicas_key)."""
+        key = self.replicas_key(profile)
+        if key == "replicas":
+            return dict(self.spread.get("replicas") or {})
+        return dict(self.spread["set_replicas"][self.numerics_set(profile)] or {})
+
+    def replica_overrides(self, replica: str, profile: str | None = None) -> dict:
         """A replica's scene overrides on its case's: its own, and no snapshots (no figure
         reads a replica's fields)."""
-        if replica not in self.spread["replicas"]:
-            raise ValueError(f"replica {replica!r}: not in config spread.replicas "
-                             f"({', '.join(self.spread['replicas'])})")
-        return merge({"output": {"snapshot_times": []}}, self.spread["replicas"][replica])
+        profile = self.profile if profile is None else profile
+        replicas = self.replicas(profile)
+        if replica not in replicas:
+            raise ValueError(f"replica {replica!r}: not in config spread.{self.replicas_key(profile)} "
+                             f"({', '.join(replicas)})")
+        return merge({"output": {"snapshot_times": []}}, replicas[replica])
 
     def spread_runs(self, profile: str) -> list:
         """[case, run label, analysis path] of every run of the profile's spread: each case's own
@@ -265,7 +280,7 @@ class Plan:
         out = []
         for case in self.spread_cases(profile):
             out.append([case, OWN_RUN, f"results/{profile}/cases/{case}/analysis.nc"])
-            out += [[case, r, f"results/{profile}/spread/{case}/{r}/analysis.nc"] for r in self.spread["replicas"]]
+            out += [[case, r, f"results/{profile}/spread/{case}/{r}/analysis.nc"] for r in self.replicas(profile)]
         return out
 
     def check_spread_scenes(self) -> None:
@@ -275,11 +290,11 @@ class Plan:
             return
         case = cases[0]
         base = self.root / self.case_inputs(self.profile, case)["base"]
-        for replica in self.spread["replicas"]:
+        for replica in self.replicas(self.profile):
             try:
                 load(base, merge(self.case_overrides(self.profile, case), self.replica_overrides(replica)))
             except SceneError as exc:
-                raise ValueError(f"config spread.replicas.{replica}: {exc}") from None
+                raise ValueError(f"config spread.{self.replicas_key(self.profile)}.{replica}: {exc}") from None
 
 
 __all__ = ["Plan", "solver_hash", "case_pattern", "SOLVER_PACKAGES"]
