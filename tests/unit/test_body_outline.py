@@ -133,3 +133,24 @@ def test_the_fluid_lattice_is_fitted_to_the_outline(load_case, dx, center, heigh
     rows = [round((y0 - dx) / dx)] + ([round((scene.water.depth - dx - y1) / dx)] if y1 < 0.6 else [])
     assert spacing >= 1.0 - max(1.0 / 16, *(0.5 / n for n in rows)) - 1e-9
     assert volume == pytest.approx(1.0, abs=1e-4)
+
+
+def test_a_column_under_two_bodies_keeps_its_rows(load_case):
+    """A floating box over a submerged one: the columns that pass under or over both keep
+    the lattice's rows (method.md 4.1-4.3), so no two fluid particles come closer than the
+    columns' fit allows; the columns under the floating box alone meet it dx/2 off."""
+    dx = 0.02
+    scene = scenes.replace(_box_scene(load_case, dx, "outline"), probes=[], bodies=[
+        {"name": "top", "center": [2.515, 0.6], "width": 0.613, "height": 0.15},
+        {"name": "low", "center": [2.52, 0.25], "width": 0.3, "height": 0.13}])
+    f = dict(blocks(scene))["fluid"]
+    p = np.column_stack([f["x"], f["y"]])
+    near = (np.abs(p[:, 0] - 2.5) < 0.6) & (p[:, 1] < 0.6)
+    q = p[near]
+    spacing = np.sort(np.linalg.norm(q[:, None] - q[None], axis=2), axis=1)[:, 1].min() / dx
+    assert spacing >= 1.0 - 1.0 / 16 - 1e-9
+    alone = (np.abs(p[:, 0] - 2.52) > 0.15 + dx) & (np.abs(p[:, 0] - 2.515) < 0.3065) & (p[:, 1] < 0.525)
+    first = {}
+    for x, y in p[alone]:
+        first[round(x, 9)] = max(first.get(round(x, 9), 0.0), y)
+    np.testing.assert_allclose((0.525 - np.array(list(first.values()))) / dx, 0.5, atol=1e-6)

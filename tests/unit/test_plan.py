@@ -142,3 +142,6 @@ def test_a_numerics_set_off_the_papers_cfl_has_replicas_half_a_percent_off_its_o
         steps = sorted(r["numerics"]["cfl"] / cfl for r in p.replicas(profile).values())
         assert steps == pytest.approx([0.995, 1.005], abs=1e-12), profile
     assert p.replicas_key("quick") == "set_replicas.default" and p.replicas_key("quick_paper_numerics") == "replicas"
+    bad = {**CONFIG["spread"], "set_replicas": {"defualt": {"a": {}}}}
+    with pytest.raises(ValueError, match=r"config spread.set_replicas: 'defualt' not a numerics set; valid: default, paper"):
+        plan(spread=bad)

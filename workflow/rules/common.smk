@@ -77,7 +77,6 @@ def fixed_box_face_decay(w):
 
 
 # Run-to-run spread (config spread, sphtank.reproduction.spread).
-SPREAD = PLAN.spread
 
 
 def spread_cases(profile):

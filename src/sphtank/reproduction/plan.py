@@ -74,6 +74,11 @@ class Plan:
         self.study_base = f"config/cases/{self.study['base']}.yaml" if self.study else None
         self.study_base_doc = read_yaml((self.root / self.study_base).read_text()) if self.study else None
         self.spread = config.get("spread") or {"replicas": {}, "cases": {}}
+        sets = config.get("numerics_sets") or {DEFAULT_SET: {}}
+        unknown = [s for s in (self.spread.get("set_replicas") or {}) if s not in sets]
+        if unknown:
+            raise ValueError(f"config spread.set_replicas: {', '.join(map(repr, unknown))} not a numerics set; "
+                             f"valid: {', '.join(sets)} (config numerics_sets)")
         self.sundsdal_cases, self.sundsdal_pairs = self._sundsdal_cases()
 
     # ------------------------------------------------------------------ numerics

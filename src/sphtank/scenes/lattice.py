@@ -163,8 +163,9 @@ def fit_to_bodies(scene: Scene, x, y):
     body where its outline slopes by 45 deg or less (FIT_STEEPEST) the rows from the bed's
     first row (the water's top row) to the row nearest the point dx/2 off the outline below
     (above) it are spaced evenly, that row on that point.  A body whose
-    blend band would overlap an earlier one's keeps the lattice's columns.  Returns x, y (m)
-    and each particle's cell area over dx^2."""
+    blend band would overlap an earlier one's keeps the lattice's columns, a column that
+    passes under or over two bodies its rows.  Returns x, y (m) and each particle's cell
+    area over dx^2."""
     dx, w = scene.numerics.dx, scene.water
     outlines = sorted((represented_outline(scene, k) for k in range(len(scene.bodies))),
                       key=lambda v: float(v[:, 0].min()))
@@ -190,13 +191,14 @@ def fit_to_bodies(scene: Scene, x, y):
     cell_y = np.ones(x.size)
     y = np.array(y, dtype=float)
     top = (round(w.depth / dx) - 0.5) * dx
-    for v in outlines:
-        lo, hi, sec_lo, sec_hi = _vertical_extent(v, x)
+    extents = [_vertical_extent(v, x) for v in outlines]
+    crossed = sum(np.isfinite(e[0]).astype(int) for e in extents)  # bodies over each column
+    for lo, hi, sec_lo, sec_hi in extents:
         for is_under in (True, False):
             edge, sec = (lo, sec_lo) if is_under else (hi, sec_hi)
             target = edge - 0.5 * dx * sec if is_under else edge + 0.5 * dx * sec
             end = 0.5 * dx if is_under else top
-            fits = (np.isfinite(edge) & (sec <= FIT_STEEPEST)
+            fits = (np.isfinite(edge) & (sec <= FIT_STEEPEST) & (crossed == 1)
                     & ((target - end >= dx) if is_under else (end - target >= dx)))
             if not fits.any():
                 continue
