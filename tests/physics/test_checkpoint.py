@@ -18,12 +18,12 @@ from sphtank import simulation
 from sphtank.simulation.checkpoint import restore, save
 
 
-def _scene_file(tmp_path, load_case, moored=False):
+def _scene_file(tmp_path, load_case, moored=False, numerics=None):
     extra = {}
     if moored:  # case 2's free body on its two lines: the body's state is checkpointed too
         case2 = load_case("peng2013").raw
         extra = {"bodies": case2["bodies"], "moorings": case2["moorings"]}
-    scene = load_case("still_water", numerics={"dx": 0.04}, run={"duration": 3.0},
+    scene = load_case("still_water", numerics={"dx": 0.04, **(numerics or {})}, run={"duration": 3.0},
                       output={"every": 0.02, "snapshot_times": [1.0, 3.0], "checkpoint_every": 0.25}, **extra)
     path = tmp_path / "scene.yaml"
     path.write_text(yaml.safe_dump(scene.raw))
@@ -35,10 +35,17 @@ def _run(scene, out, env, *extra):
                              "--quiet", *extra], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
 
 
-@pytest.mark.parametrize("moored, how", [(False, signal.SIGKILL), (True, signal.SIGKILL), (True, signal.SIGTERM)],
-                         ids=["still_water_SIGKILL", "moored_body_SIGKILL", "moored_body_SIGTERM"])
-def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, load_case, moored, how):
-    scene = _scene_file(tmp_path, load_case, moored)
+# the one-evaluation symplectic step starts each step from the rates of the last one
+# (method.md 7.6a): they, carried through the re-sorts, are part of the checkpoint
+PEC = {"integrator": "symplectic_pec", "spring_substeps": True}
+
+
+@pytest.mark.parametrize("moored, how, numerics", [(False, signal.SIGKILL, None), (True, signal.SIGKILL, None),
+                                                   (True, signal.SIGTERM, None), (True, signal.SIGKILL, PEC)],
+                         ids=["still_water_SIGKILL", "moored_body_SIGKILL", "moored_body_SIGTERM",
+                              "moored_body_symplectic_pec_SIGKILL"])
+def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, load_case, moored, how, numerics):
+    scene = _scene_file(tmp_path, load_case, moored, numerics)
     env = {**os.environ, "NUMBA_NUM_THREADS": "1"}
     ref = _run(scene, tmp_path / "ref", env)
     assert ref.wait(timeout=600) == 0, ref.stderr.read().decode()

@@ -33,7 +33,7 @@ def test_cell_list_finds_every_pair_within_2h(load_case, cps):
     assert np.all(got >= lo) and np.all(got <= hi)
 
 
-@pytest.mark.parametrize("integrator", ["verlet", "predictor_corrector", "symplectic"])
+@pytest.mark.parametrize("integrator", ["verlet", "predictor_corrector", "symplectic", "symplectic_pec"])
 def test_one_and_two_threads_agree_to_1e_12_over_100_steps(load_case, integrator):
     if numba.config.NUMBA_NUM_THREADS < 2:
         pytest.skip("needs two numba threads")
@@ -257,3 +257,37 @@ def test_a_run_records_the_commit_it_started_from(load_case, tmp_path, monkeypat
         with xr.open_dataset(tmp_path / name, engine="netcdf4") as ds:
             assert (ds.attrs["git_commit"], ds.attrs["git_dirty"]) == ("start0000a", 0)
     assert len(calls) == 1
+
+
+def test_the_pec_step_evaluates_once_and_carries_its_rates_through_re_sorts(load_case):
+    """The one-evaluation symplectic step (method.md 7.6a) starts each step from the rates of
+    the previous half step: one evaluation a step, and after a re-sort those rates must still
+    belong to their particles. The dam break at dx = 0.04 m re-sorts 16 times in 400 steps;
+    at each, the carried rates against rates evaluated afresh at the same state differ by
+    at most 3.3 % of the largest |D| (continuity) and 19 % of the largest |a| (half a step of
+    a violent flow apart); with the rates left in their old order after a re-sort, 279 % and
+    100 % (measured)."""
+    wide = {"h_over_dx": 2.5, "density_diffusion": 0.1, "density_diffusion_form": "fourtakas"}
+    scene = scenes.replace(load_case("dam_break"), **{"numerics": {"dx": 0.04, "integrator": "symplectic_pec", **wide},
+                                                      "output": {"snapshot_times": []}})
+    m = Model(scene)
+    m.sort()
+    m.initial_rates()
+    worst, fluid = [], None
+    for k in range(400):
+        sorts = m.sorts
+        dt = m.prepare()
+        if m.sorts > sorts and k > 5:
+            fluid = m.particles.kind == 0
+            carried = np.stack([m.ax, m.drho]).copy()
+            m.evaluate()
+            m.add_gravity()
+            fresh = np.stack([m.ax, m.drho])
+            worst.append(np.abs(carried - fresh)[:, fluid].max(axis=1) / np.abs(fresh[:, fluid]).max(axis=1))
+            m.ax[:], m.drho[:] = carried
+            m.evaluations -= 1
+        m.advance(dt)
+    assert m.evaluations == m.steps + 1  # the t = 0 rates, then one a step
+    assert len(worst) >= 5
+    ax_gap, drho_gap = np.max(worst, axis=0)
+    assert drho_gap < 0.1 and ax_gap < 0.5

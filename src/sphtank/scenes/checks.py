@@ -249,7 +249,7 @@ def _check_numerics(doc: dict, problems: list) -> None:
                       "'fourtakas' over mdbc holds", SceneWarning, stacklevel=3)
     if num.get("spring_substeps") and num["integrator"] == "verlet":
         problems.append("numerics.spring_substeps = true needs a two-stage integrator "
-                        "(numerics.integrator: symplectic or predictor_corrector; this scene has 'verlet', "
+                        "(numerics.integrator: symplectic, symplectic_pec or predictor_corrector; this scene has 'verlet', "
                         "which advances a body once a step; docs/method.md 7.11)")
     if (num["integrator"] == "verlet" and num["density_diffusion"] >= VERLET_DIFFUSION_LIMIT[0]
             and num["h_over_dx"] > VERLET_DIFFUSION_LIMIT[1] and num["verlet_reset_every"] > VERLET_DIFFUSION_LIMIT[2]):

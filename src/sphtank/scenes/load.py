@@ -92,7 +92,7 @@ class Numerics:
     sound_speed_depth: float  # d used in c0, m
     alpha: float  # artificial viscosity, -
     cfl: float  # Courant number, -
-    integrator: str  # predictor_corrector | symplectic | verlet
+    integrator: str  # predictor_corrector | symplectic | symplectic_pec | verlet
     verlet_reset_every: int  # steps between Verlet's Euler resets
     xsph_epsilon: float  # XSPH factor, - (0 = off)
     density_diffusion: float  # delta-SPH coefficient, - (0 = off)

@@ -51,8 +51,8 @@ properties:
                           description: "depth used in c0 and B, m (default: water.depth)"}
       alpha: {type: number, minimum: 0, maximum: 1, default: 0.01, description: "Monaghan artificial viscosity alpha (method.md 3.3)"}
       cfl: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.2, description: "Courant number C_CFL (method.md 7.8)"}
-      integrator: {enum: [predictor_corrector, symplectic, verlet], default: verlet,
-                   description: "time-stepping scheme (method.md 7.1-7.7)"}
+      integrator: {enum: [predictor_corrector, symplectic, symplectic_pec, verlet], default: verlet,
+                   description: "time-stepping scheme (method.md 7.1-7.7); symplectic_pec: the symplectic step from the previous half step's rates, one rate evaluation a step (7.6a)"}
       verlet_reset_every: {type: integer, minimum: 2, default: 40, description: "Verlet: an Euler step every N steps (method.md 7.5)"}
       xsph_epsilon: {type: number, minimum: 0, maximum: 1, default: 0.0, description: "XSPH velocity smoothing (method.md 3.6); 0 = off"}
       density_diffusion: {type: number, minimum: 0, maximum: 1, default: 0.0,

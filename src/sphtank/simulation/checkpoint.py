@@ -24,13 +24,13 @@ from sphtank.solver.kernels.cells import CELL_ORDER
 
 log = logging.getLogger("sphtank")
 
-FORMAT = 5  # 1 was a pickle (before 2026-12), 2 named p/rho^2 "pr", 3 had no ghost offsets, 4 a fixed skin
-            # and cells sized for it; a run finding an older one starts from t = 0
+FORMAT = 6  # 1 was a pickle (before 2026-12), 2 named p/rho^2 "pr", 3 had no ghost offsets, 4 a fixed skin
+            # and cells sized for it, 5 no rates; a run finding an older one starts from t = 0
 NAME = "checkpoint.npz"
 MODEL_ARRAYS = ("cell_of", "cell_start", "cell_fluid", "nbr", "nbr_count", "nbr_moving", "near_boundary",
-                "pressure", "p_over_rho2", "cs", "x_sorted", "y_sorted")
+                "pressure", "p_over_rho2", "cs", "x_sorted", "y_sorted", "rate_rows")
 MODEL_SCALARS = ("time", "steps", "sorts", "evaluations", "_moved", "_last_step_move", "last_dt",
-                 "stable_dt", "skin", "steps_at_sort")
+                 "stable_dt", "skin", "steps_at_sort", "rates_current")
 WAVEMAKER_STATE = ("deviation", "correction", "t_step", "last_eta_reflected", "last_signal", "stages",
                    "resonator")
 

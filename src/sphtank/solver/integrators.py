@@ -1,4 +1,4 @@
-"""Time-stepping schemes (method.md 7.1-7.7) and the variable time step (7.8-7.10).
+"""Time-stepping schemes (method.md 7.1-7.7, 7.6a) and the variable time step (7.8-7.10).
 
 Each scheme is a recipe over the rate evaluation ``model.evaluate()``: the whole
 step of each is readable in one method below.  Free rigid bodies (bodies.py) are advanced
@@ -201,6 +201,7 @@ class PredictorCorrector:
     """SPHysics predictor-corrector (7.1-7.3): two rate evaluations a step."""
 
     evaluations = 2
+    reuses_rates = False
 
     def step(self, m, dt):
         _two_stage_step(m, dt, euler_from, lambda bodies, dt: bodies.euler_from(dt))
@@ -210,15 +211,27 @@ class Symplectic:
     """DualSPHysics symplectic position-Verlet (7.6-7.7): two rate evaluations a step."""
 
     evaluations = 2
+    reuses_rates = False
 
     def step(self, m, dt):
         _two_stage_step(m, dt, symplectic_correct, lambda bodies, dt: bodies.symplectic(dt))
+
+
+class SymplecticPEC(Symplectic):
+    """The symplectic step of (7.6-7.7) in predict-evaluate-correct form (7.6a): its half
+    step starts from the rates evaluated at the previous step's half step instead of rates
+    evaluated afresh at the start, so one rate evaluation a step.  The model's prepare()
+    then evaluates nothing and takes the stable dt from those rates' limits."""
+
+    evaluations = 1
+    reuses_rates = True
 
 
 class Verlet:
     """Verlet (7.4-7.5): one rate evaluation a step, an Euler step every N steps."""
 
     evaluations = 1
+    reuses_rates = False
 
     def __init__(self, reset_every):
         self.reset_every = reset_every
@@ -238,4 +251,6 @@ def make(numerics):
         return PredictorCorrector()
     if numerics.integrator == "symplectic":
         return Symplectic()
+    if numerics.integrator == "symplectic_pec":
+        return SymplecticPEC()
     return Verlet(numerics.verlet_reset_every)

@@ -116,8 +116,12 @@ class Model:
         self.pressure = np.zeros(n)
         self.p_over_rho2 = np.zeros(n)  # p / rho^2
         self.cs = np.zeros(n)  # local sound speed
-        self.ax, self.ay, self.drho = np.zeros(n), np.zeros(n), np.zeros(n)
-        self.xsx, self.xsy = np.zeros(n), np.zeros(n)
+        # the rates of the last evaluation as rows of one array, so that a re-sort can carry
+        # them with the particles for a scheme that starts a step from them (7.6a)
+        self.rate_rows = np.zeros((6 + N_BSUM, n))
+        self.ax, self.ay, self.drho, self.xsx, self.xsy, self.mu_max = self.rate_rows[:6]
+        self.bsum = self.rate_rows[6:]
+        self.rates_current = False  # rate_rows hold the rates the coming step may start from (7.6a)
         self.grad_rho_x, self.grad_rho_y = np.zeros(n), np.zeros(n)  # (3.9), Antuono's diffusion only
         self._shifting = num.shifting.enabled
         if self._shifting:  # (3.10-3.12): the shifts of a step, and the constants but the step's scale
@@ -125,8 +129,6 @@ class Model:
                                         np.zeros((6, n)))
             self.shifting_const = shifting_constants(num, self.const.ad)
         self.rates = StepRates(self.ax, self.ay, self.drho, self.xsx, self.xsy)
-        self.mu_max = np.zeros(n)
-        self.bsum = np.zeros((N_BSUM, n))
         # neighbour lists within 2h + skin, rebuilt at every sort
         self.nbr = np.zeros((n, 32), dtype=np.int32)  # widened at a sort if too narrow
         self.nbr_count = np.zeros(n, dtype=np.int64)
@@ -198,6 +200,8 @@ class Model:
         sort_by_cell(p.x, p.y, p.kind, const, cells, self._order, self._counts)
         permute_rows(p.f, self._order, self._fscratch)
         permute_rows(p.i, self._order, self._iscratch)
+        if self.scheme.reuses_rates:
+            permute_rows(self.rate_rows, self._order, self._fscratch)
         if self.bodies is not None:
             self.bodies.refresh_index(p)
         reach2 = self.list_reach ** 2
@@ -247,7 +251,13 @@ class Model:
         """Rates at the current state, gravity on the fluid, and the stable dt (7.8-7.10),
         no longer than the stiffest mooring line allows."""
         self.evaluate()
-        fmax, cmax, mumax, _ = self.add_gravity()
+        self.add_gravity()
+        return self._stable_dt()
+
+    def _stable_dt(self) -> float:
+        """The stable dt (7.8-7.10) from the limits of the last evaluation, no longer than
+        the stiffest mooring line allows."""
+        fmax, cmax, mumax, _ = self.limits
         dt = integrator.stable_dt(self.scene.numerics.cfl, self.h, fmax, cmax, mumax)
         if self.bodies is None or self.bodies.substepping:
             return dt
@@ -258,6 +268,7 @@ class Model:
         sample (t = 0) records as body loads and dt before any step has evaluated them.
         Changes no particle state (the first step's prepare() evaluates the same rates again)."""
         self.stable_dt = self._rates_and_dt()
+        self.rates_current = True
 
     def add_gravity(self):
         """Gravity on the fluid, and the limits of the time step (7.9-7.10)."""
@@ -329,6 +340,7 @@ class Model:
         finally:
             self.bodies, self.wavemaker, self._absorbing = held
         settle_fluid(p.kind, p.vx, p.vy, p.vx_stored, p.vy_stored, 0.0)
+        self.rates_current = False  # those of a moving fluid, now at rest
         self.time, self.steps, self.last_dt, self.stable_dt = 0.0, 0, 0.0, 0.0
         self.sort()  # the bodies' particle index follows the order the relaxation left
         return steps
@@ -354,9 +366,12 @@ class Model:
             self._moved = largest_displacement(p.x, p.y, self.x_sorted, self.y_sorted)
             if self._moved + margin > 0.5 * self.skin:
                 self.sort()
-        dt = self._rates_and_dt()
-        if self.bodies is not None:
-            self.accelerate_bodies()
+        if self.scheme.reuses_rates and self.rates_current:
+            dt = self._stable_dt()  # the step starts from the last evaluation's rates (7.6a)
+        else:
+            dt = self._rates_and_dt()
+            if self.bodies is not None:
+                self.accelerate_bodies()
         if self._absorbing:
             const = self.const
             surface_elevation(self._gauge_x, self.field(), self.cell_start, const, const.span, self.bounds[3],
@@ -369,6 +384,7 @@ class Model:
         """Advance by dt using the rates of prepare()."""
         fmax, _, _, vmax = self.limits
         self.scheme.step(self, dt)
+        self.rates_current = self.scheme.reuses_rates  # its half step's rates start the next step
         if self._shifting:
             self.shift(dt, vmax)
         if self._absorbing:
