@@ -43,14 +43,17 @@ numerics_sets:
   # heeled the laboratory section in waves: docs/validation.md, case 3); and the CFL number
   # 0.3 instead of the paper's 0.2, two thirds of the steps (at dx = 0.02: the empty tank's
   # decay 0.99 %/m instead of 0.91, case 1 and case 2 and the dam break's front as at 0.2;
-  # docs/performance.md, the default set)
+  # docs/performance.md, the default set); and that step in its predict-evaluate-correct
+  # form (symplectic_pec, method.md 7.6a), one rate evaluation a step instead of two (at
+  # dx = 0.02: the decay 1.02 %/m instead of 0.99, cases 1 and 2, still water, the floating
+  # box and the dam break's front as with two; the dam break in 0.52 of the time)
   default:
     cfl: 0.3
     density_diffusion: 0.1
     density_diffusion_form: fourtakas
     h_over_dx: 2.5
     alpha: 0.001
-    integrator: symplectic
+    integrator: symplectic_pec
     body_particles: outline
     spring_substeps: true
     boundary_correction: {form: mean_hydrostatic, free_bodies: true}

@@ -44,7 +44,7 @@ def test_engine_configurations_are_the_engine_issue_item_9_tanks():
     assert described == expected
     # the last two on the workflow's default numerics
     for scene, _ in configurations[-2:]:
-        assert scene.numerics.integrator == "symplectic" and scene.numerics.density_diffusion == 0.1
+        assert scene.numerics.integrator == "symplectic_pec" and scene.numerics.density_diffusion == 0.1
     # the still-water tank of validation case 2: 0.6 m deep, 7 m long
     still = configurations[0][0]
     assert still.water.depth == 0.6

@@ -11,7 +11,7 @@ import json
 from sphtank.benchmarks.numerics_sets import METRICS, NUMERICS_SETS
 from sphtank.reproduction.accuracy_report import pareto_grid, pareto_panel
 
-MARKERS = dict(zip(NUMERICS_SETS, ("o", "s", "D", "^", "v", "P", "*")))
+MARKERS = dict(zip(NUMERICS_SETS, ("o", "s", "D", "^", "v", "P", "*", "X", "h", "p")))
 TITLES = {"waves_H04": "empty tank, H = 0.04 m: height decay, %/m",
           "waves_H08": "empty tank, H = 0.08 m: height decay, %/m",
           "still_water": "still water, 20 s: max(|u|/sqrt(g d), hydrostatic error)",
