@@ -419,7 +419,12 @@ DEFAULT_BENCH = "results/benchmark/engine.json"
 def cmd_bench(args):
     from sphtank.benchmarks.engine import engine_benchmark, feature_benchmark
 
-    if args.features:
+    if args.profile:
+        from sphtank.benchmarks.step_profile import step_profile
+
+        result = step_profile(args.cases, quick=args.quick)
+        path = Path(args.out if args.out != DEFAULT_BENCH else "results/benchmark/step_profile.json")
+    elif args.features:
         result = feature_benchmark(args.cases, steps=args.steps, dx=0.02, repeats=args.repeats)
         path = Path(args.out if args.out != DEFAULT_BENCH else "results/benchmark/features.json")
     elif args.pysph:
@@ -464,6 +469,7 @@ the same command resumes an interrupted run; --force starts it again""",
   sphtank bench
   sphtank bench --quick --steps 50 --out runs/bench/engine.json
   sphtank bench --features
+  sphtank bench --profile
   sphtank bench --pysph --pysph-python ~/pysph-env/bin/python""",
 }
 
@@ -532,6 +538,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--features", action="store_true",
                    help="feature cost: the case-2 tank with and without damping zone, fixed, free and "
                         "moored body (dx = 0.02) -> results/benchmark/features.json")
+    p.add_argument("--profile", action="store_true",
+                   help="where a step's time goes: the dam break (default numerics and PySPH's settings) and "
+                        "validation case 2 from rest, each piece of a step timed (dx = 0.01, 2 threads) "
+                        "-> results/benchmark/step_profile.json")
     p.add_argument("--pysph", action="store_true",
                    help="the dam break at PySPH's settings (dx = 0.01, h = 1.3 dx, c0 = 62.6 m/s, CFL 0.3, "
                         "0.25 s, 2 threads), and PySPH's dam_break_2d beside it where PySPH is installed, "

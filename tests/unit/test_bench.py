@@ -74,3 +74,28 @@ def test_pysph_timing_is_skipped_where_pysph_is_not_installed():
 
         pytest.skip("PySPH is installed here")
     assert bench.pysph_wall(2, sys.executable) is None
+
+
+def test_the_step_profile_accounts_for_the_whole_step_and_counts_evaluations():
+    """`sphtank bench --profile` (benchmarks.step_profile): the exclusive times of the pieces
+    and `other` add up to the run's wall time, a nested call counts once, and the step
+    counts one rate evaluation a step on the default numerics (method.md 7.6a; the t = 0
+    rates add one) and two with the two-evaluation symplectic step."""
+    from sphtank import scenes
+    from sphtank.benchmarks import step_profile as sp
+    from sphtank.benchmarks.numerics_sets import NUMERICS_SETS
+
+    timers = sp.Timers()
+    inner = timers.wrap("inner", lambda: sum(range(20000)))
+    outer = timers.wrap("outer", lambda: [inner() for _ in range(3)])
+    outer()
+    assert timers.calls == {"inner": 3, "outer": 1}
+    assert 0.0 <= timers.total["outer"] < timers.total["inner"] + timers.total["outer"]
+
+    for name, per_step in (("default", 1), ("default_two_evaluations", 2)):
+        scene = scenes.load(CASES / "dam_break.yaml", {"numerics": {**NUMERICS_SETS[name], "dx": 0.04},
+                                                       "run": {"duration": 0.02}, "output": {"snapshot_times": []}})
+        row = sp.profile_run(scene, threads=1)
+        assert row["evaluations"] == per_step * row["steps"] + 1
+        assert abs(sum(row["share"].values()) - 1.0) < 1e-3
+        assert row["share"]["rate evaluations"] > 0.3 and row["share"]["other"] > -1e-3
