@@ -43,17 +43,17 @@ numerics_sets:
   # heeled the laboratory section in waves: docs/validation.md, case 3); and the CFL number
   # 0.3 instead of the paper's 0.2, two thirds of the steps (at dx = 0.02: the empty tank's
   # decay 0.99 %/m instead of 0.91, case 1 and case 2 and the dam break's front as at 0.2;
-  # docs/performance.md, the default set); and that step in its predict-evaluate-correct
-  # form (symplectic_pec, method.md 7.6a), one rate evaluation a step instead of two (at
-  # dx = 0.02: the decay 1.02 %/m instead of 0.99, cases 1 and 2, still water, the floating
-  # box and the dam break's front as with two; the dam break in 0.52 of the time)
+  # docs/performance.md, the default set).  Not its one-evaluation form (symplectic_pec,
+  # method.md 7.6a): half the cost and the same numbers at dx = 0.02, but at dx = 0.01 it
+  # grows still water's acoustic column mode (0.081 sqrt(g d) of flow after 20 s, 0.0051
+  # with two evaluations)
   default:
     cfl: 0.3
     density_diffusion: 0.1
     density_diffusion_form: fourtakas
     h_over_dx: 2.5
     alpha: 0.001
-    integrator: symplectic_pec
+    integrator: symplectic
     body_particles: outline
     spring_substeps: true
     boundary_correction: {form: mean_hydrostatic, free_bodies: true}
