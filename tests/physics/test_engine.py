@@ -291,3 +291,39 @@ def test_the_pec_step_evaluates_once_and_carries_its_rates_through_re_sorts(load
     assert len(worst) >= 5
     ax_gap, drho_gap = np.max(worst, axis=0)
     assert drho_gap < 0.1 and ax_gap < 0.5
+
+
+def test_the_pec_half_step_closes_the_boundary_density_with_sums_of_its_own_state(load_case):
+    """The one-evaluation step's half step (method.md 7.6a) must close the boundary density
+    (method.md 5.7) with the fluid sums of the predicted state, not those of the evaluation a
+    step before: with a step-old closure still water's acoustic column mode grew at
+    dx = 0.01 (kinetic energy 0.009 -> 1.3 J/m over 5-17 s, 0.081 sqrt(g d) of flow after
+    20 s; with the sums refreshed, or two evaluations a step, it decays). In a dam break the
+    sums the closure reads equal a fresh boundary pass at that state."""
+    from sphtank.solver.kernels.rates import PairRates, boundary_sums
+
+    wide = {"h_over_dx": 2.5, "density_diffusion": 0.1, "density_diffusion_form": "fourtakas"}
+    scene = scenes.replace(load_case("dam_break"), **{"numerics": {"dx": 0.04, "integrator": "symplectic_pec", **wide},
+                                                      "output": {"snapshot_times": []}})
+    m = Model(scene)
+    m.sort()
+    m.initial_rates()
+    for _ in range(60):  # into the collapse
+        m.advance(m.prepare())
+    gaps = []
+    close = m.close_density
+
+    def checked_close():
+        if not gaps:  # the half step's closure: compare with the sums of this very state
+            read = m.bsum.copy()
+            m.eos()
+            fresh = np.zeros_like(m.bsum)
+            boundary_sums(m.pair_state(), m.neighbours(), m.const,
+                          PairRates(np.zeros_like(m.ax), np.zeros_like(m.ay), np.zeros_like(m.drho),
+                                    np.zeros_like(m.xsx), np.zeros_like(m.xsy), np.zeros_like(m.mu_max), fresh))
+            gaps.append(np.max(np.abs(read - fresh)) / np.max(np.abs(fresh)))
+        close()
+
+    m.close_density = checked_close
+    m.advance(m.prepare())
+    assert gaps and gaps[0] < 1e-12

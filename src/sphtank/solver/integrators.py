@@ -175,6 +175,8 @@ def _half_step(m, dt):
         else:
             m.bodies.euler_from(0.5 * dt)
     m.move_boundaries(m.time + 0.5 * dt)
+    if m.scheme.reuses_rates:  # the closure's sums at the predicted state, not a step old (7.6a)
+        m.refresh_boundary_sums()
     m.close_density()
     m.evaluate()
     m.add_gravity()

@@ -28,7 +28,7 @@ from sphtank.solver.kernels.state import StepRates
 from sphtank.solver.kinds import BODY, PADDLE
 from sphtank.solver.kernels.rates import (DIFFUSION_FORMS, LIST_PAD, N_BSUM, CellList, Constants, Neighbours, PairRates,
                                           PairState,
-                                          build_neighbour_lists, padded_length, pair_rates, pair_rates_renormalised,
+                                          boundary_sums, build_neighbour_lists, padded_length, pair_rates, pair_rates_renormalised,
                                           step_limits)
 from sphtank.solver.particles import Particles
 
@@ -246,6 +246,15 @@ class Model:
         kernel(self.pair_state(), self.neighbours(), self.const,
                PairRates(self.ax, self.ay, self.drho, self.xsx, self.xsy, self.mu_max, self.bsum))
         self.evaluations += 1
+
+    def refresh_boundary_sums(self):
+        """The boundary particles' continuity rate and density-correction sums at the current
+        state (the boundary pass alone, about 3 % of an evaluation), the EOS first: for a
+        step that starts from older rates (7.6a), whose density closure would otherwise read
+        sums a whole step old."""
+        self.eos()
+        boundary_sums(self.pair_state(), self.neighbours(), self.const,
+                      PairRates(self.ax, self.ay, self.drho, self.xsx, self.xsy, self.mu_max, self.bsum))
 
     def _rates_and_dt(self) -> float:
         """Rates at the current state, gravity on the fluid, and the stable dt (7.8-7.10),

@@ -493,6 +493,14 @@ def pair_rates(state, neighbours, const, rates):
 
 
 @njit(cache=True)
+def boundary_sums(state, neighbours, const, rates):
+    """The boundary particles' pass of pair_rates alone: their continuity rate and the fluid
+    sums of the density correction at the current state (method.md 5), for a scheme whose
+    step starts from older rates (7.6a)."""
+    _boundary_pass(state, neighbours, const, rates)
+
+
+@njit(cache=True)
 def pair_rates_renormalised(state, neighbours, const, rates):
     """pair_rates with Antuono et al.'s diffusion (3.8): the renormalised density gradients
     (3.9) first, then the fluid's extras with them.  A kernel of its own, which the model
