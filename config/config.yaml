@@ -43,10 +43,11 @@ numerics_sets:
   # heeled the laboratory section in waves: docs/validation.md, case 3); and the CFL number
   # 0.3 instead of the paper's 0.2, two thirds of the steps (at dx = 0.02: the empty tank's
   # decay 0.99 %/m instead of 0.91, case 1 and case 2 and the dam break's front as at 0.2;
-  # docs/performance.md, the default set).  Not its one-evaluation form (symplectic_pec,
-  # method.md 7.6a): half the cost and the same numbers at dx = 0.02, but at dx = 0.01 it
-  # grows still water's acoustic column mode (0.081 sqrt(g d) of flow after 20 s, 0.0051
-  # with two evaluations)
+  # docs/performance.md, the default set).  Not yet its one-evaluation form (symplectic_pec,
+  # method.md 7.6a): half the cost and the same numbers at dx = 0.02, but its first version
+  # grew still water's acoustic column mode at dx = 0.01 (0.081 sqrt(g d) of flow after
+  # 20 s, 0.0051 with two evaluations); with its density closure fixed it holds there, and
+  # the other tests are to be rerun on it before it can be the default
   default:
     cfl: 0.3
     density_diffusion: 0.1
