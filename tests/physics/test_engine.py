@@ -259,6 +259,18 @@ def test_a_run_records_the_commit_it_started_from(load_case, tmp_path, monkeypat
     assert len(calls) == 1
 
 
+def _pec_dam_break(load_case):
+    """The dam break at dx = 0.04 m on the default set's kernel and diffusion with the
+    one-evaluation symplectic step (method.md 7.6a), sorted, its t = 0 rates evaluated."""
+    wide = {"h_over_dx": 2.5, "density_diffusion": 0.1, "density_diffusion_form": "fourtakas"}
+    scene = scenes.replace(load_case("dam_break"), **{"numerics": {"dx": 0.04, "integrator": "symplectic_pec", **wide},
+                                                      "output": {"snapshot_times": []}})
+    m = Model(scene)
+    m.sort()
+    m.initial_rates()
+    return m
+
+
 def test_the_pec_step_evaluates_once_and_carries_its_rates_through_re_sorts(load_case):
     """The one-evaluation symplectic step (method.md 7.6a) starts each step from the rates of
     the previous half step: one evaluation a step, and after a re-sort those rates must still
@@ -267,12 +279,7 @@ def test_the_pec_step_evaluates_once_and_carries_its_rates_through_re_sorts(load
     at most 3.3 % of the largest |D| (continuity) and 19 % of the largest |a| (half a step of
     a violent flow apart); with the rates left in their old order after a re-sort, 279 % and
     100 % (measured)."""
-    wide = {"h_over_dx": 2.5, "density_diffusion": 0.1, "density_diffusion_form": "fourtakas"}
-    scene = scenes.replace(load_case("dam_break"), **{"numerics": {"dx": 0.04, "integrator": "symplectic_pec", **wide},
-                                                      "output": {"snapshot_times": []}})
-    m = Model(scene)
-    m.sort()
-    m.initial_rates()
+    m = _pec_dam_break(load_case)
     worst, fluid = [], None
     for k in range(400):
         sorts = m.sorts
@@ -302,12 +309,7 @@ def test_the_pec_half_step_closes_the_boundary_density_with_sums_of_its_own_stat
     sums the closure reads equal a fresh boundary pass at that state."""
     from sphtank.solver.kernels.rates import PairRates, boundary_sums
 
-    wide = {"h_over_dx": 2.5, "density_diffusion": 0.1, "density_diffusion_form": "fourtakas"}
-    scene = scenes.replace(load_case("dam_break"), **{"numerics": {"dx": 0.04, "integrator": "symplectic_pec", **wide},
-                                                      "output": {"snapshot_times": []}})
-    m = Model(scene)
-    m.sort()
-    m.initial_rates()
+    m = _pec_dam_break(load_case)
     for _ in range(60):  # into the collapse
         m.advance(m.prepare())
     gaps = []
