@@ -244,8 +244,12 @@ class Model:
         """Rates at the current state (one pair loop)."""
         kernel = pair_rates_renormalised if self._renormalised else pair_rates
         kernel(self.pair_state(), self.neighbours(), self.const,
-               PairRates(self.ax, self.ay, self.drho, self.xsx, self.xsy, self.mu_max, self.bsum))
+               self.pair_rates_out())
         self.evaluations += 1
+
+    def pair_rates_out(self) -> PairRates:
+        """The arrays a pair pass writes its rates into (views of rate_rows)."""
+        return PairRates(self.ax, self.ay, self.drho, self.xsx, self.xsy, self.mu_max, self.bsum)
 
     def refresh_boundary_sums(self):
         """The boundary particles' continuity rate and density-correction sums at the current
@@ -253,8 +257,7 @@ class Model:
         step that starts from older rates (7.6a), whose density closure would otherwise read
         sums a whole step old."""
         self.eos()
-        boundary_sums(self.pair_state(), self.neighbours(), self.const,
-                      PairRates(self.ax, self.ay, self.drho, self.xsx, self.xsy, self.mu_max, self.bsum))
+        boundary_sums(self.pair_state(), self.neighbours(), self.const, self.pair_rates_out())
 
     def _rates_and_dt(self) -> float:
         """Rates at the current state, gravity on the fluid, and the stable dt (7.8-7.10),
