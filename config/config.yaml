@@ -43,18 +43,19 @@ numerics_sets:
   # heeled the laboratory section in waves: docs/validation.md, case 3); and the CFL number
   # 0.3 instead of the paper's 0.2, two thirds of the steps (at dx = 0.02: the empty tank's
   # decay 0.99 %/m instead of 0.91, case 1 and case 2 and the dam break's front as at 0.2;
-  # docs/performance.md, the default set).  Not yet its one-evaluation form (symplectic_pec,
-  # method.md 7.6a): half the cost and the same numbers at dx = 0.02, but its first version
-  # grew still water's acoustic column mode at dx = 0.01 (0.081 sqrt(g d) of flow after
-  # 20 s, 0.0051 with two evaluations); with its density closure fixed it holds there, and
-  # the other tests are to be rerun on it before it can be the default
+  # docs/performance.md, the default set); and the symplectic step in its one-evaluation form
+  # (symplectic_pec, method.md 7.6a: the first half step from the previous half step's rates),
+  # half the cost of two evaluations a step with the same numbers within their spread (at
+  # dx = 0.02: decay 1.03 against 0.99 %/m, case 1 12.2 % both, probe noise 0.097 against
+  # 0.115; at dx = 0.01: still water 0.0063 against 0.0051 sqrt(g d), case 1 8.3 against 8.0 %,
+  # probe noise 0.146 against 0.224; the set default_two_evaluations in the benchmark)
   default:
     cfl: 0.3
     density_diffusion: 0.1
     density_diffusion_form: fourtakas
     h_over_dx: 2.5
     alpha: 0.001
-    integrator: symplectic
+    integrator: symplectic_pec
     body_particles: outline
     spring_substeps: true
     boundary_correction: {form: mean_hydrostatic, free_bodies: true}

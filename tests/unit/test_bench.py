@@ -44,7 +44,7 @@ def test_engine_configurations_are_the_engine_issue_item_9_tanks():
     assert described == expected
     # the last two on the workflow's default numerics
     for scene, _ in configurations[-2:]:
-        assert scene.numerics.integrator == "symplectic" and scene.numerics.density_diffusion == 0.1
+        assert scene.numerics.integrator == "symplectic_pec" and scene.numerics.density_diffusion == 0.1
     # the still-water tank of validation case 2: 0.6 m deep, 7 m long
     still = configurations[0][0]
     assert still.water.depth == 0.6
@@ -79,8 +79,9 @@ def test_pysph_timing_is_skipped_where_pysph_is_not_installed():
 def test_the_step_profile_accounts_for_the_whole_step_and_counts_evaluations():
     """`sphtank bench --profile` (benchmarks.step_profile): the exclusive times of the pieces
     and `other` add up to the run's wall time, a nested call counts once, and the step
-    counts two rate evaluations a step on the default numerics (the symplectic step) and one
-    in its one-evaluation form (method.md 7.6a); the t = 0 rates add one."""
+    counts one rate evaluation a step on the default numerics (the symplectic step in its
+    one-evaluation form, method.md 7.6a) and two with both half steps evaluated (7.6-7.7); the
+    t = 0 rates add one."""
     from sphtank import scenes
     from sphtank.benchmarks import step_profile as sp
     from sphtank.benchmarks.numerics_sets import NUMERICS_SETS
@@ -92,7 +93,7 @@ def test_the_step_profile_accounts_for_the_whole_step_and_counts_evaluations():
     assert timers.calls == {"inner": 3, "outer": 1}
     assert 0.0 <= timers.total["outer"] < timers.total["inner"] + timers.total["outer"]
 
-    for name, per_step in (("default_pec", 1), ("default", 2)):
+    for name, per_step in (("default", 1), ("default_two_evaluations", 2)):
         scene = scenes.load(CASES / "dam_break.yaml", {"numerics": {**NUMERICS_SETS[name], "dx": 0.04},
                                                        "run": {"duration": 0.02}, "output": {"snapshot_times": []}})
         row = sp.profile_run(scene, threads=1)

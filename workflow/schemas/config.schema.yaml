@@ -117,7 +117,7 @@ properties:
         required: [dx]
         properties:
           dx: {type: number, exclusiveMinimum: 0, description: "particle spacing, m"}
-          sets: {type: array, minItems: 1, items: {enum: [paper, fourtakas, molteni_colagrossi, antuono, antuono_shifting, fourtakas_mdbc, fourtakas_wide, combined, default, default_pec]}}
+          sets: {type: array, minItems: 1, items: {enum: [paper, fourtakas, molteni_colagrossi, antuono, antuono_shifting, fourtakas_mdbc, fourtakas_wide, combined, default, default_two_evaluations]}}
           metrics: {type: array, minItems: 1, items: {enum: [waves_H04, waves_H08, still_water, floating, case1, case2]}}
   spread:
     type: object

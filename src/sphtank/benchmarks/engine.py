@@ -224,8 +224,9 @@ def engine_configurations(cases, quick=False):
     # validation case 2 as the study runs it: piston with absorption, damping zone, a moored
     # free body (issue "Fast and accurate": 20 s of it at dx = 0.01 under 10 minutes)
     out.append((_scene(cases, "peng2013", dx), threads))
-    # validation cases 1 and 2 on the workflow's default numerics (h = 2.5 dx, symplectic,
-    # diffusion; benchmarks.numerics_sets "default"), which is what the profiles run
+    # validation cases 1 and 2 on the workflow's default numerics (h = 2.5 dx, the symplectic
+    # step in its one-evaluation form, diffusion; benchmarks.numerics_sets "default"), which is
+    # what the profiles run
     out += [(_default_scene(cases, name, dx), threads) for name in ("fixed_box", "peng2013")]
     return out
 

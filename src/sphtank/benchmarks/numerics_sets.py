@@ -14,9 +14,10 @@ Sets (NUMERICS_SETS, overrides of a scene's `numerics`):
 - ``combined``: Fourtakas' diffusion, shifting, modified DBC and outline bodies (Antuono's
   diffusion over modified DBC is unstable in still water; docs/performance.md);
 - ``default``: the workflow's default set (config numerics_sets.default): ``fourtakas_wide``
-  with the symplectic scheme (method.md 7.6-7.7) at CFL 0.3, outline bodies, the corrected
-  DBC on free bodies and the lines in substeps (method.md 7.11);
-- ``default_pec``: ``default`` with the symplectic step in its one-evaluation form (7.6a).
+  with the symplectic scheme in its one-evaluation form (method.md 7.6a) at CFL 0.3, outline
+  bodies, the corrected DBC on free bodies and the lines in substeps (method.md 7.11);
+- ``default_two_evaluations``: ``default`` with the symplectic step evaluating the rates at
+  both of its half steps (7.6-7.7), twice the cost.
 
 Tests (METRICS), each a raw-signal measure:
 - ``waves_H04``, ``waves_H08``: the empty tank (T = 1 s, d = 0.6 m, H = 0.04 and 0.08 m,
@@ -74,12 +75,12 @@ NUMERICS_SETS = {
     "fourtakas_wide": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE},
     "combined": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_SHIFT, **_MDBC},
     # the workflow's default (config/config.yaml numerics_sets.default; a test keeps them equal)
-    "default": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE, "integrator": "symplectic", "cfl": 0.3,
+    "default": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE, "integrator": "symplectic_pec", "cfl": 0.3,
                 "body_particles": "outline", "spring_substeps": True,
                 "boundary_correction": {"form": "mean_hydrostatic", "free_bodies": True}},
 }
-# the default in the symplectic step's one-evaluation form (7.6a): half the cost, side by side
-NUMERICS_SETS["default_pec"] = {**NUMERICS_SETS["default"], "integrator": "symplectic_pec"}
+# the default with two rate evaluations a step (7.6-7.7): twice the cost, side by side
+NUMERICS_SETS["default_two_evaluations"] = {**NUMERICS_SETS["default"], "integrator": "symplectic"}
 METRICS = ("waves_H04", "waves_H08", "still_water", "floating", "case1", "case2")
 T_WAVE, DEPTH, PADDLE_X = 1.0, 0.6, 0.2
 WAVE_GAUGES = tuple(round(1.0 + 0.3 * k, 3) for k in range(32))  # 1.0 .. 10.3 m: six wavelengths
