@@ -31,6 +31,20 @@ def test_acoustic_modes_are_the_quarter_wave_resonator_of_the_column():
     assert f[0] == pytest.approx(10.1, abs=0.02)  # c0 = 10 sqrt(g d), d = 0.6 m
 
 
+def test_the_strongest_line_finds_an_acoustic_mode_and_tells_a_line_from_broadband_noise():
+    """A wave with harmonics 1-2 plus an 8.5 Hz line: the line's frequency within a bin and
+    all the residual's variance near it; the same wave with white noise instead: a share of
+    about 2 x 0.5 Hz over the 50 Hz band, not a line."""
+    t = np.round(np.arange(0.0, 14.0, 0.01), 10)
+    w = 2 * math.pi / T
+    wave = 100 + 50 * np.cos(w * t - 0.4) + 8 * np.cos(2 * w * t)
+    f, share = noise.strongest_line(t, wave + 7 * np.sin(2 * math.pi * 8.5 * t), T, (8.0, 14.0))
+    assert f == pytest.approx(8.5, abs=1 / 6) and share > 0.99
+    noisy = wave + np.random.default_rng(1).normal(0.0, 7.0, t.size)
+    _, share = noise.strongest_line(t, noisy, T, (8.0, 14.0))
+    assert 0.005 < share < 0.1
+
+
 def test_noise_ratio_is_the_residual_over_the_first_harmonic():
     run = _run()
     t, p = run.time.values, run.pressure.sel(probe="P5").values

@@ -11,6 +11,10 @@ harmonic fit that hides the noise:
   harmonic's amplitude (the probe noise ratio of the numerics issue);
 - high_share: the share of the variance (mean removed) above a multiple of the wave
   frequency;
+- strongest_line: the frequency of the residual's strongest spectral line (what is left
+  after the harmonics 0-3) and its share of the residual's variance: where the noise of a
+  noise ratio comes from (an acoustic mode is one narrow line; the wave's slow
+  modulation sits within a bin or two of the harmonics);
 - spectra: the amplitude spectra of a run's tensions, probe pressures and paddle
   velocity over a window, with the acoustic frequencies as a coordinate;
 - field_pressure_noise: the rms of the fluid particles' pressure about a field smooth in
@@ -25,7 +29,7 @@ import xarray as xr
 
 from sphtank.analysis.harmonics import harmonic
 
-__all__ = ["acoustic_frequencies", "noise_ratio", "high_share", "spectra", "field_pressure_noise"]
+__all__ = ["acoustic_frequencies", "noise_ratio", "strongest_line", "high_share", "spectra", "field_pressure_noise"]
 
 
 def acoustic_frequencies(c0, depth, n_modes=3):
@@ -50,6 +54,30 @@ def noise_ratio(t, x, period, window, n_harmonics=3):
     fit = harmonic(t, x, period, window=window, n_harmonics=n_harmonics)
     a1 = float(fit.amplitude[0])
     return fit.residual_rms / a1 if a1 > 0.0 else float("nan")
+
+
+def strongest_line(t, x, period, window, n_harmonics=3, half_width=0.5):
+    """(f_line, share): the frequency (Hz) of the largest bin of the residual's periodogram
+    (x minus its mean and harmonics 1..n_harmonics over the window's whole periods, as
+    noise_ratio) and the share of the residual's variance within +-half_width Hz of it.
+    A narrow line, such as an acoustic mode of the weakly compressible fluid, gives a share
+    near 1; broadband noise a share near 2 half_width / (the Nyquist frequency).  NaN, NaN
+    for a residual of zero or fewer than 8 samples."""
+    fit = harmonic(t, x, period, window=window, n_harmonics=n_harmonics)
+    ts, xs = _finite(t, x, fit.window)
+    keep = ts < fit.window[1] - 1e-9
+    ts, xs = ts[keep], xs[keep]
+    if ts.size < 8:
+        return float("nan"), float("nan")
+    residual = xs - fit.evaluate(ts)
+    power = np.abs(np.fft.rfft(residual)) ** 2
+    f = np.fft.rfftfreq(residual.size, float(np.median(np.diff(ts))))
+    total = power[1:].sum()
+    if not total > 0.0:
+        return float("nan"), float("nan")
+    k = 1 + int(np.argmax(power[1:]))
+    near = np.abs(f - f[k]) <= half_width + 1e-12
+    return float(f[k]), float(power[near].sum() / total)
 
 
 def high_share(t, x, period, window, above=3.0):

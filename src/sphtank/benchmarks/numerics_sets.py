@@ -34,8 +34,9 @@ Tests (METRICS), each a raw-signal measure:
   sits where it should), and the heave's standard deviation;
 - ``case1``: validation case 1 (fixed_box.yaml, 14 s, window 8-14 s): the mean |probe
   amplitude / Mei & Black - 1| over P2-P8, the largest probe noise ratio there (rms of the
-  raw pressure minus harmonics 0-3 over the first harmonic), K_R and K_T, and Mei & Black's
-  for the box the particles represent;
+  raw pressure minus harmonics 0-3 over the first harmonic), at the noisiest probe the
+  residual's strongest line and its share of the residual (analysis.noise.strongest_line),
+  K_R and K_T, and Mei & Black's for the box the particles represent;
 - ``case2``: validation case 2 (peng2013.yaml, 20 s, window 8-20 s): the smallest share of
   a line's tension variance in harmonics 1-3 and the largest fraction of samples with a
   line below 1 % of its pretension.
@@ -52,7 +53,7 @@ import numpy as np
 
 from sphtank import scenes
 from sphtank.analysis.harmonics import wave_fraction
-from sphtank.analysis.noise import noise_ratio
+from sphtank.analysis.noise import noise_ratio, strongest_line
 from sphtank.analysis.reflection import decaying_separation
 from sphtank.analysis.still_water import hydrostatic_error
 from sphtank.theory import linear_waves
@@ -174,7 +175,11 @@ def _measure_case1(ds, scene):
     t = ds.time.values
     noise = [noise_ratio(t, ds.pressure.sel(probe=p).values, scene.wavemaker.wave_period, window)
              for p in CASE1_PROBES]
-    return err, {"probe_error": err, "noise_ratio_max": float(np.nanmax(noise)),
+    noisiest = CASE1_PROBES[int(np.nanargmax(noise))]
+    line_hz, line_share = strongest_line(t, ds.pressure.sel(probe=noisiest).values, scene.wavemaker.wave_period,
+                                         window)
+    return err, {"probe_error": err, "noise_ratio_max": float(np.nanmax(noise)), "noise_probe": noisiest,
+                 "noise_line_hz": line_hz, "noise_line_share": line_share,
                  "noise_ratios": {p: float(v) for p, v in zip(CASE1_PROBES, noise)},
                  "K_R": float(waves["K_R_sph_two_point"]), "K_T": float(waves["K_T_sph"]),
                  "K_R_theory": float(waves["K_R_theory"]), "K_T_theory": float(waves["K_T_theory"])}
