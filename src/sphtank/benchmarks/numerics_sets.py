@@ -76,8 +76,8 @@ NUMERICS_SETS = {
     "fourtakas_wide": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE},
     "combined": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_SHIFT, **_MDBC},
     # the workflow's default (config/config.yaml numerics_sets.default; a test keeps them equal)
-    "default": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE, "integrator": "symplectic_pec", "cfl": 0.3,
-                "body_particles": "outline", "spring_substeps": True,
+    "default": {**PAPER, **_DIFFUSION, "density_diffusion_form": "fourtakas", **_WIDE, "integrator": "symplectic_pec",
+                "cfl": 0.3, "body_particles": "outline", "spring_substeps": True,
                 "boundary_correction": {"form": "mean_hydrostatic", "free_bodies": True}},
 }
 # the default with two rate evaluations a step (7.6-7.7): twice the cost, side by side
@@ -175,10 +175,11 @@ def _measure_case1(ds, scene):
     t = ds.time.values
     noise = [noise_ratio(t, ds.pressure.sel(probe=p).values, scene.wavemaker.wave_period, window)
              for p in CASE1_PROBES]
-    noisiest = CASE1_PROBES[int(np.nanargmax(noise))]
+    worst = int(np.nanargmax(noise))
+    noisiest = CASE1_PROBES[worst]
     line_hz, line_share = strongest_line(t, ds.pressure.sel(probe=noisiest).values, scene.wavemaker.wave_period,
                                          window)
-    return err, {"probe_error": err, "noise_ratio_max": float(np.nanmax(noise)), "noise_probe": noisiest,
+    return err, {"probe_error": err, "noise_ratio_max": float(noise[worst]), "noise_probe": noisiest,
                  "noise_line_hz": line_hz, "noise_line_share": line_share,
                  "noise_ratios": {p: float(v) for p, v in zip(CASE1_PROBES, noise)},
                  "K_R": float(waves["K_R_sph_two_point"]), "K_T": float(waves["K_T_sph"]),

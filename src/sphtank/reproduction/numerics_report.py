@@ -22,7 +22,8 @@ TITLES = {"waves_H04": "empty tank, H = 0.04 m: height decay, %/m",
 COLUMNS = {"waves_H04": ("decay_pct_per_m", "K_R_tank"), "waves_H08": ("decay_pct_per_m", "K_R_tank"),
            "still_water": ("max_speed_over_sqrt_gd", "hydrostatic_error"),
            "floating": ("mean_heave_over_dx", "heave_std_m"),
-           "case1": ("probe_error", "noise_ratio_max", "noise_probe", "noise_line_hz", "noise_line_share", "K_R", "K_T"),
+           "case1": ("probe_error", "noise_ratio_max", "noise_probe", "noise_line_hz", "noise_line_share",
+                     "K_R", "K_T"),
            "case2": ("tension_harmonic_share_min", "slack_fraction_max")}
 
 

@@ -28,8 +28,8 @@ from sphtank.solver.kernels.state import StepRates
 from sphtank.solver.kinds import BODY, PADDLE
 from sphtank.solver.kernels.rates import (DIFFUSION_FORMS, LIST_PAD, N_BSUM, CellList, Constants, Neighbours, PairRates,
                                           PairState,
-                                          boundary_sums, build_neighbour_lists, padded_length, pair_rates, pair_rates_renormalised,
-                                          step_limits)
+                                          boundary_sums, build_neighbour_lists, padded_length, pair_rates,
+                                          pair_rates_renormalised, step_limits)
 from sphtank.solver.particles import Particles
 
 # The neighbour lists' skin (method.md 7.12), in units of h: the lists hold every pair within
